@@ -1,0 +1,19 @@
+# Tests mirror the source tree. Labels: unit (no DDS, fast), integration (real processes over
+# DDS on isolated domains), sim, slow. The default run (scripts/test.sh) takes unit|integration.
+
+add_library(anyact_test_samples STATIC integration/transport/samples.cc)
+target_link_libraries(anyact_test_samples PUBLIC anyact_transport)
+target_include_directories(anyact_test_samples PUBLIC ${PROJECT_SOURCE_DIR})
+
+add_executable(transport_peer integration/transport/peer.cc)
+target_link_libraries(transport_peer PRIVATE anyact_test_samples)
+set_target_properties(transport_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+anyact_warnings(transport_peer)
+
+anyact_test(transport_interop_test
+  SOURCES integration/transport/interop_test.cc
+  LIBS anyact_test_samples
+  LABELS integration TIMEOUT 180)
+target_compile_definitions(transport_interop_test PRIVATE
+  ANYACT_PEER_PATH="$<TARGET_FILE:transport_peer>")
+add_dependencies(transport_interop_test transport_peer)

@@ -1,0 +1,20 @@
+#pragma once
+// Canonical samples with every field set, shared by the test and its peer process, so that a
+// round trip can be checked field for field.
+
+#include "transport/messages.h"
+
+namespace anyact::testing {
+
+msg::Observation SampleObservation(uint32_t embodiment_id, uint32_t step);
+msg::LatentAction SampleLatentAction(msg::Precision precision);
+msg::EmbodimentInfo SampleEmbodimentInfo();
+msg::ServerStatus SampleServerStatus();
+msg::EpisodeEvent SampleEpisodeEvent();
+msg::ActionChunk SampleActionChunk();
+msg::Ping SamplePing(uint64_t seq, size_t payload_bytes);
+
+// Each test case runs on its own domain: base (ANYACT_TEST_DOMAIN_BASE, default 100) + offset.
+uint32_t TestDomain(uint32_t offset);
+
+}  // namespace anyact::testing

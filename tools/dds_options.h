@@ -1,0 +1,40 @@
+#pragma once
+// The DDS options every `anyact` verb shares: --dds, --domain, --discovery.
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "transport/participant_config.h"
+
+namespace anyact::tools {
+
+struct DdsOptions {
+  std::string vendor = "cyclonedds";
+  uint32_t domain = 0;
+  std::string discovery = "loopback";
+};
+
+inline void AddDdsOptions(CLI::App* app, DdsOptions* o) {
+  app->add_option("--dds", o->vendor, "DDS vendor: fastdds or cyclonedds")
+      ->envname("ANYACT_DDS")
+      ->capture_default_str();
+  app->add_option("--domain", o->domain, "DDS domain id (0..229)")
+      ->envname("ANYACT_DOMAIN")
+      ->capture_default_str();
+  app->add_option("--discovery", o->discovery,
+                  "loopback (unicast on 127.0.0.1) or network (multicast on the interfaces)")
+      ->envname("ANYACT_DISCOVERY")
+      ->capture_default_str();
+}
+
+inline transport::ParticipantConfig ToConfig(const DdsOptions& o, const std::string& name) {
+  transport::ParticipantConfig c;
+  c.vendor = transport::ParseVendor(o.vendor);
+  c.domain_id = o.domain;
+  c.discovery = transport::ParseDiscovery(o.discovery);
+  c.name = name;
+  return c;
+}
+
+}  // namespace anyact::tools

@@ -1,0 +1,34 @@
+// anyact: the one command-line entry point. Each verb lives in its own file and registers itself
+// here; errors in user input end the program with the message, never a crash.
+
+#include <signal.h>
+
+#include <CLI/CLI.hpp>
+
+#include "core/error.h"
+#include "core/log.h"
+#include "tools/verbs.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"anyact: a generalist latent-action policy over DDS, with simulated robots"};
+  app.require_subcommand(1);
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "debug, info, warn or error")->capture_default_str();
+  anyact::tools::RegisterEcho(app);
+  anyact::tools::RegisterBench(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  anyact::core::InitLogging("anyact", log_level);
+  try {
+    return anyact::tools::RunSelected(app);
+  } catch (const anyact::core::ConfigError& e) {
+    std::fprintf(stderr, "anyact: bad configuration: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "anyact: %s\n", e.what());
+    return 1;
+  }
+}

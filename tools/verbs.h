@@ -1,0 +1,18 @@
+#pragma once
+// The verbs of `anyact`. Each Register* adds a subcommand and remembers what to run; RunSelected
+// runs the one the user chose, after logging is set up.
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace anyact::tools {
+
+void RegisterEcho(CLI::App& app);
+void RegisterBench(CLI::App& app);
+
+// Records the action of a parsed subcommand.
+void SetAction(CLI::App* sub, std::function<int()> action);
+int RunSelected(CLI::App& app);
+
+}  // namespace anyact::tools

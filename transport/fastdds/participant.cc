@@ -1,0 +1,280 @@
+// The Fast DDS backend: one DomainParticipant per anyact Participant, with explicit transports
+// (UDP only, so that SIGKILLed processes leave no shared-memory segments behind), and a listener
+// per reader that takes samples, converts them and hands them to the ReaderCore.
+
+#include <map>
+#include <mutex>
+
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <fmt/format.h>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "core/error.h"
+#include "transport/backend.h"
+#include "transport/fastdds/convert.h"
+#include "transport/fastdds/lossy_transport.h"
+
+namespace anyact::transport::detail {
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::Duration_t;
+using eprosima::fastrtps::rtps::IPLocator;
+using eprosima::fastrtps::rtps::Locator_t;
+using fast::WireOf;
+
+Duration_t ToFast(core::Duration d) {
+  if (d == kInfinite) return eprosima::fastrtps::c_TimeInfinite;
+  const int64_t ns = d.count();
+  return Duration_t(static_cast<int32_t>(ns / 1'000'000'000),
+                    static_cast<uint32_t>(ns % 1'000'000'000));
+}
+
+Locator_t Loopback() {
+  Locator_t l;
+  l.kind = LOCATOR_KIND_UDPv4;
+  IPLocator::setIPv4(l, "127.0.0.1");
+  return l;
+}
+
+dds::DomainParticipantQos ParticipantQos(const ParticipantConfig& c) {
+  dds::DomainParticipantQos q = dds::PARTICIPANT_QOS_DEFAULT;
+  q.name(c.name);
+  auto& discovery = q.wire_protocol().builtin.discovery_config;
+  discovery.leaseDuration = Duration_t(3, 0);
+  discovery.leaseDuration_announcementperiod = Duration_t(1, 0);
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->sendBufferSize = udp->receiveBufferSize = 4 << 20;
+  if (c.discovery == Discovery::kLoopback) {
+    // Unicast discovery on 127.0.0.1, probing as many participant ids as Cyclone's index range.
+    udp->interfaceWhiteList.emplace_back("127.0.0.1");
+    udp->maxInitialPeersRange = kMaxLoopbackParticipants;
+    q.wire_protocol().builtin.initialPeersList.push_back(Loopback());
+    q.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(Loopback());
+    q.wire_protocol().default_unicast_locator_list.push_back(Loopback());
+  } else {
+    if (!c.interface.empty()) udp->interfaceWhiteList.push_back(c.interface);
+    for (const auto& p : c.peers) {
+      Locator_t l;
+      l.kind = LOCATOR_KIND_UDPv4;
+      IPLocator::setIPv4(l, p);
+      q.wire_protocol().builtin.initialPeersList.push_back(l);
+    }
+  }
+  q.transport().use_builtin_transports = false;
+  q.transport().user_transports.push_back(
+      c.test_loss > 0 ? fast::MakeLossyTransport(udp, c.test_loss) : udp);
+  return q;
+}
+
+template <typename Q>
+void ApplyCommon(const Qos& p, Q* q) {
+  q->reliability().kind = p.reliability == Reliability::kReliable
+                              ? dds::RELIABLE_RELIABILITY_QOS
+                              : dds::BEST_EFFORT_RELIABILITY_QOS;
+  q->reliability().max_blocking_time = ToFast(p.max_blocking);
+  q->history().kind =
+      p.history == HistoryKind::kKeepAll ? dds::KEEP_ALL_HISTORY_QOS : dds::KEEP_LAST_HISTORY_QOS;
+  q->history().depth = p.depth;
+  q->durability().kind = p.durability == Durability::kTransientLocal
+                             ? dds::TRANSIENT_LOCAL_DURABILITY_QOS
+                             : dds::VOLATILE_DURABILITY_QOS;
+  q->resource_limits().max_samples = p.max_samples;
+  q->resource_limits().max_instances = p.max_instances;
+  q->resource_limits().max_samples_per_instance = p.max_samples_per_instance;
+  q->resource_limits().allocated_samples = std::min(p.max_samples, 16);
+  q->liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+  q->liveliness().lease_duration = ToFast(p.liveliness_lease);
+  q->liveliness().announcement_period = ToFast(p.liveliness_lease / 4);
+  q->deadline().period = ToFast(p.deadline);
+  q->ownership().kind = dds::SHARED_OWNERSHIP_QOS;
+  // Samples of up to several MiB: allocate per sample instead of preallocating the type's maximum.
+  q->endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
+  q->data_sharing().off();
+}
+
+dds::DataWriterQos WriterQos(const Qos& p) {
+  dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
+  ApplyCommon(p, &q);
+  q.reliable_writer_qos().times.heartbeatPeriod = ToFast(p.heartbeat);
+  q.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
+  q.representation().m_value = {dds::XCDR_DATA_REPRESENTATION};
+  return q;
+}
+
+dds::DataReaderQos ReaderQos(const Qos& p) {
+  dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
+  ApplyCommon(p, &q);
+  q.type_consistency().representation.m_value = {dds::XCDR_DATA_REPRESENTATION};
+  return q;
+}
+
+class FastParticipant;
+
+template <typename T>
+class FastWriter : public WriterBackend<T> {
+ public:
+  FastWriter(std::shared_ptr<FastParticipant> owner, dds::Publisher* pub, dds::DataWriter* w)
+      : owner_(std::move(owner)), publisher_(pub), writer_(w) {}
+  ~FastWriter() override { publisher_->delete_datawriter(writer_); }
+
+  core::Status Write(const T& sample) override {
+    std::lock_guard lock(mu_);  // the wire sample is reused across calls
+    fast::ToWire(sample, &wire_);
+    if (!writer_->write(&wire_)) return core::Status::Unavailable("DataWriter::write failed");
+    return {};
+  }
+
+  int MatchedReaders() const override {
+    dds::PublicationMatchedStatus st;
+    writer_->get_publication_matched_status(st);
+    return st.current_count;
+  }
+
+ private:
+  std::shared_ptr<FastParticipant> owner_;
+  dds::Publisher* publisher_;
+  dds::DataWriter* writer_;
+  std::mutex mu_;
+  typename WireOf<T>::type wire_;
+};
+
+template <typename T>
+class FastReader : public ReaderBackend, public dds::DataReaderListener {
+ public:
+  FastReader(std::shared_ptr<FastParticipant> owner, std::shared_ptr<ReaderCore<T>> core)
+      : owner_(std::move(owner)), core_(std::move(core)) {}
+  ~FastReader() override {
+    if (reader_) {
+      reader_->set_listener(nullptr);
+      subscriber_->delete_datareader(reader_);
+    }
+  }
+
+  void Start(dds::Subscriber* sub, dds::Topic* topic, const Qos& q) {
+    subscriber_ = sub;
+    reader_ = sub->create_datareader(topic, ReaderQos(q), this, dds::StatusMask::all());
+    if (!reader_) {
+      throw core::RuntimeError("fastdds: cannot create a reader on " + core_->topic());
+    }
+  }
+
+  void on_data_available(dds::DataReader* reader) override {
+    dds::SampleInfo info;
+    while (reader->take_next_sample(&wire_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      T msg;
+      std::string why;
+      if (fast::FromWire(wire_, &msg, &why)) {
+        core_->Deliver(std::move(msg));
+      } else {
+        core_->Reject(why);
+      }
+    }
+  }
+  void on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus& s) override {
+    core_->SetLiveliness(s.alive_count);
+  }
+  void on_requested_deadline_missed(dds::DataReader*,
+                                    const dds::RequestedDeadlineMissedStatus&) override {
+    core_->DeadlineMissed();
+  }
+  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& s) override {
+    core_->SetMatched(s.current_count);
+  }
+
+ private:
+  std::shared_ptr<FastParticipant> owner_;
+  std::shared_ptr<ReaderCore<T>> core_;
+  dds::Subscriber* subscriber_ = nullptr;
+  dds::DataReader* reader_ = nullptr;
+  typename WireOf<T>::type wire_;  // touched only by the listener thread
+};
+
+class FastParticipant : public ParticipantBackend,
+                        public std::enable_shared_from_this<FastParticipant> {
+ public:
+  explicit FastParticipant(const ParticipantConfig& config) {
+    auto* factory = dds::DomainParticipantFactory::get_instance();
+    participant_ = factory->create_participant(config.domain_id, ParticipantQos(config));
+    if (!participant_) {
+      throw core::RuntimeError(
+          fmt::format("fastdds: cannot create a participant on domain {}", config.domain_id));
+    }
+    publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+    subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  }
+  ~FastParticipant() override {
+    participant_->delete_contained_entities();
+    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+
+#define ANYACT_FAST_METHODS(T)                                                                     \
+  std::unique_ptr<WriterBackend<msg::T>> MakeWriter(Tag<msg::T>, const std::string& topic,         \
+                                                    const Qos& qos) override {                     \
+    dds::DataWriter* w =                                                                           \
+        publisher_->create_datawriter(TopicFor<msg::T>(topic), WriterQos(qos), nullptr);           \
+    if (!w) throw core::RuntimeError("fastdds: cannot create a writer on " + topic);               \
+    return std::make_unique<FastWriter<msg::T>>(shared_from_this(), publisher_, w);                \
+  }                                                                                                \
+  std::unique_ptr<ReaderBackend> MakeReader(Tag<msg::T>, const std::string& topic, const Qos& qos, \
+                                            std::shared_ptr<ReaderCore<msg::T>> core) override {   \
+    auto reader = std::make_unique<FastReader<msg::T>>(shared_from_this(), std::move(core));       \
+    reader->Start(subscriber_, TopicFor<msg::T>(topic), qos);                                      \
+    return reader;                                                                                 \
+  }
+  ANYACT_WIRE_TYPES(ANYACT_FAST_METHODS)
+#undef ANYACT_FAST_METHODS
+
+ private:
+  // One registered type per type name and one Topic per topic name.
+  template <typename T>
+  dds::Topic* TopicFor(const std::string& name) {
+    std::lock_guard lock(mu_);
+    const char* type = msg::WireTypeName<T>();
+    if (!participant_->find_type(type).get()) {
+      dds::TypeSupport ts(new typename WireOf<T>::pubsub());
+      ts->auto_fill_type_information(false);  // no TypeObject: Cyclone rejects it
+      ts->auto_fill_type_object(false);
+      if (ts.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+        throw core::RuntimeError(fmt::format("fastdds: cannot register type {}", type));
+      }
+    }
+    auto it = topics_.find(name);
+    if (it != topics_.end()) {
+      if (it->second->get_type_name() != type) {
+        throw core::RuntimeError(fmt::format("topic {} already carries {}, not {}", name,
+                                             it->second->get_type_name(), type));
+      }
+      return it->second;
+    }
+    dds::Topic* t = participant_->create_topic(name, type, dds::TOPIC_QOS_DEFAULT);
+    if (!t) throw core::RuntimeError("fastdds: cannot create topic " + name);
+    topics_[name] = t;
+    return t;
+  }
+
+  dds::DomainParticipant* participant_ = nullptr;
+  dds::Publisher* publisher_ = nullptr;
+  dds::Subscriber* subscriber_ = nullptr;
+  std::mutex mu_;
+  std::map<std::string, dds::Topic*> topics_;
+};
+
+}  // namespace
+
+std::shared_ptr<ParticipantBackend> MakeFastDdsParticipant(const ParticipantConfig& config) {
+  return std::make_shared<FastParticipant>(config);
+}
+
+}  // namespace anyact::transport::detail
