@@ -15,7 +15,7 @@ option(ANYACT_WERROR "Treat warnings in anyact's own code as errors" OFF)
 
 # Warnings apply to anyact's own targets only; generated vendor code keeps its own habits.
 function(anyact_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Wnon-virtual-dtor
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow $<$<COMPILE_LANGUAGE:CXX>:-Wnon-virtual-dtor>
                                            -Wno-missing-field-initializers)
   if(ANYACT_WERROR)
     target_compile_options(${target} PRIVATE -Werror)

@@ -17,3 +17,14 @@ anyact_test(transport_interop_test
 target_compile_definitions(transport_interop_test PRIVATE
   ANYACT_PEER_PATH="$<TARGET_FILE:transport_peer>")
 add_dependencies(transport_interop_test transport_peer)
+
+anyact_test(transport_unit_test
+  SOURCES unit/transport/validate_test.cc unit/transport/fp16_test.cc
+          unit/transport/config_test.cc unit/transport/reader_core_test.cc
+  LIBS anyact_test_samples
+  LABELS unit)
+
+anyact_test(idl_type_names_test
+  SOURCES unit/idl/type_names_test.cc
+  LIBS anyact_transport anyact_wire_fastdds anyact_wire_cyclonedds
+  LABELS unit)

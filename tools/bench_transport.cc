@@ -1,6 +1,172 @@
-// anyact bench transport: placeholder until the round-trip benchmark lands.
+// anyact bench transport: round-trip latency through anyact's transport for every vendor pair,
+// beside a bare UDP ping-pong and a bare Cyclone DDS C ping-pong of the same payload, all
+// measured in this run. Each pong side is its own process.
+
+#include <condition_variable>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "core/stats.h"
+#include "core/subprocess.h"
+#include "tools/dds_options.h"
+#include "tools/udp_pingpong.h"
 #include "tools/verbs.h"
+#include "transport/raw_cyclone_pingpong.h"
+#include "transport/transport.h"
 
 namespace anyact::tools {
-void RegisterBench(CLI::App& app) { app.add_subcommand("bench", "Benchmarks"); }
+namespace {
+
+using namespace std::chrono_literals;
+using transport::Vendor;
+
+struct BenchOptions {
+  int samples = 2000;
+  int warmup = 200;
+  std::vector<size_t> payloads = {100, 64000};
+  uint32_t domain = 200;  // the first of the domains this bench uses
+  std::string role;       // internal: the pong side
+  std::string vendor;
+};
+
+transport::Qos BenchQos() {
+  transport::Qos q = transport::CommandQos();
+  q.name = "bench";
+  q.depth = 1;
+  return q;
+}
+
+transport::ParticipantConfig Config(Vendor v, uint32_t domain) {
+  transport::ParticipantConfig c;
+  c.vendor = v;
+  c.domain_id = domain;
+  c.name = "anyact-bench";
+  return c;
+}
+
+// The pong side of the anyact ping-pong: replies from the listener thread, as a server would.
+int RunPong(const BenchOptions& o) {
+  auto p = transport::Participant::Create(Config(transport::ParseVendor(o.vendor), o.domain));
+  auto writer = p->CreateWriter<msg::Ping>(transport::kPongTopic, BenchQos());
+  transport::ReaderOptions<msg::Ping> ro;
+  ro.on_data = [&](const msg::Ping& m) { (void)writer->Write(m); };
+  auto reader = p->CreateReader<msg::Ping>(transport::kPingTopic, BenchQos(), std::move(ro));
+  for (;;) std::this_thread::sleep_for(1h);
+}
+
+std::vector<double> AnyactRoundTrips(Vendor ping, Vendor pong, uint32_t domain, size_t payload,
+                                     const BenchOptions& o) {
+  auto child = core::Subprocess::Start({core::SelfExecutable(), "bench", "transport", "--role",
+                                        "pong", "--vendor",
+                                        std::string(transport::VendorName(pong)), "--domain",
+                                        std::to_string(domain)});
+  auto p = transport::Participant::Create(Config(ping, domain));
+  std::mutex mu;
+  std::condition_variable cv;
+  uint64_t last = UINT64_MAX;
+  transport::ReaderOptions<msg::Ping> ro;
+  ro.on_data = [&](const msg::Ping& m) {
+    std::lock_guard lock(mu);
+    last = m.seq;
+    cv.notify_one();
+  };
+  auto reader = p->CreateReader<msg::Ping>(transport::kPongTopic, BenchQos(), std::move(ro));
+  auto writer = p->CreateWriter<msg::Ping>(transport::kPingTopic, BenchQos());
+  std::vector<double> rtts;
+  if (!writer->WaitForReaders(1, 20s)) return rtts;
+  for (int i = 0; i < 2000 && reader->Stats().matched_writers < 1; ++i) {
+    std::this_thread::sleep_for(10ms);
+  }
+  msg::Ping ping_msg;
+  ping_msg.sender_id = 1;
+  ping_msg.payload.assign(payload, 0x5a);
+  for (int i = 0; i < o.warmup + o.samples; ++i) {
+    ping_msg.seq = static_cast<uint64_t>(i);
+    const int64_t t0 = core::SteadyNs();
+    if (!writer->Write(ping_msg).ok()) continue;
+    std::unique_lock lock(mu);
+    if (!cv.wait_for(lock, 2s, [&] { return last == ping_msg.seq; })) continue;
+    if (i >= o.warmup) rtts.push_back(static_cast<double>(core::SteadyNs() - t0) / 1e3);
+  }
+  return rtts;
+}
+
+std::vector<double> RawCyclone(uint32_t domain, size_t payload, const BenchOptions& o) {
+  auto child = core::Subprocess::Start({core::SelfExecutable(), "bench", "transport", "--role",
+                                        "raw-pong", "--domain", std::to_string(domain)});
+  return transport::RawCycloneRoundTrips(domain, payload, o.samples, o.warmup);
+}
+
+struct Row {
+  std::string path;
+  size_t payload;
+  std::vector<double> rtts;
+};
+
+int RunBench(const BenchOptions& o) {
+  if (o.role == "pong") return RunPong(o);
+  if (o.role == "raw-pong") {
+    transport::RunRawCyclonePong(o.domain);
+    return 0;
+  }
+  const Vendor kVendors[] = {Vendor::kFastDds, Vendor::kCycloneDds};
+  std::vector<Row> rows;
+  uint32_t domain = o.domain;
+  for (size_t payload : o.payloads) {
+    std::fprintf(stderr, "bench transport: %zu B: udp", payload);
+    rows.push_back({"bare UDP", payload, UdpRoundTrips(payload, o.samples, o.warmup)});
+    std::fprintf(stderr, ", raw cyclone");
+    rows.push_back({"bare Cyclone C", payload, RawCyclone(domain++, payload, o)});
+    for (Vendor a : kVendors) {
+      for (Vendor b : kVendors) {
+        const std::string name = fmt::format("anyact {} -> {}", transport::VendorName(a),
+                                             transport::VendorName(b));
+        std::fprintf(stderr, ", %s", name.c_str());
+        rows.push_back({name, payload, AnyactRoundTrips(a, b, domain++, payload, o)});
+      }
+    }
+    std::fprintf(stderr, "\n");
+  }
+  std::printf("\nround trip on loopback, %d samples each (after %d warm-up), microseconds\n\n",
+              o.samples, o.warmup);
+  std::printf("| %-30s | %8s | %8s | %8s | %6s | %10s | %12s |\n", "path", "payload", "p50",
+              "p99", "lost", "p50 / UDP", "p50 / Cyclone");
+  std::printf("|%s|%s|%s|%s|%s|%s|%s|\n", std::string(32, '-').c_str(),
+              std::string(10, '-').c_str(), std::string(10, '-').c_str(),
+              std::string(10, '-').c_str(), std::string(8, '-').c_str(),
+              std::string(12, '-').c_str(), std::string(14, '-').c_str());
+  double udp = 0, raw = 0;
+  for (const Row& r : rows) {
+    const double p50 = core::Percentile(r.rtts, 50), p99 = core::Percentile(r.rtts, 99);
+    if (r.path == "bare UDP") udp = p50;
+    if (r.path == "bare Cyclone C") raw = p50;
+    std::printf("| %-30s | %8zu | %8.1f | %8.1f | %6d | %9.2fx | %11.2fx |\n", r.path.c_str(),
+                r.payload, p50, p99, o.samples - static_cast<int>(r.rtts.size()),
+                udp > 0 ? p50 / udp : 0.0, raw > 0 ? p50 / raw : 0.0);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void RegisterBench(CLI::App& app) {
+  auto* bench = app.add_subcommand("bench", "Benchmarks that print tables");
+  bench->require_subcommand(1);
+  auto* sub = bench->add_subcommand(
+      "transport", "Round-trip latency for every DDS vendor pair beside bare UDP and Cyclone");
+  auto o = std::make_shared<BenchOptions>();
+  sub->add_option("--samples", o->samples, "round trips per row")->capture_default_str();
+  sub->add_option("--warmup", o->warmup, "round trips before measuring")->capture_default_str();
+  sub->add_option("--payloads", o->payloads, "payload sizes in bytes (at most 65507)")
+      ->capture_default_str();
+  sub->add_option("--domain", o->domain, "first DDS domain id used (one per row)")
+      ->capture_default_str();
+  sub->add_option("--role", o->role)->group("");  // internal: the pong processes
+  sub->add_option("--vendor", o->vendor)->group("");
+  SetAction(sub, [o] { return RunBench(*o); });
+}
+
 }  // namespace anyact::tools
