@@ -1,5 +1,6 @@
 #include "core/subprocess.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,13 +13,18 @@
 
 namespace anyact::core {
 
-Subprocess Subprocess::Start(const std::vector<std::string>& argv) {
+Subprocess Subprocess::Start(const std::vector<std::string>& argv, const std::string& stdout_path) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   const pid_t pid = fork();
   if (pid < 0) throw RuntimeError(std::string("fork: ") + std::strerror(errno));
   if (pid == 0) {
+    if (!stdout_path.empty()) {
+      const int fd = open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd < 0 || dup2(fd, STDOUT_FILENO) < 0) _exit(126);
+      close(fd);
+    }
     execv(args[0], args.data());
     std::fprintf(stderr, "exec %s: %s\n", args[0], std::strerror(errno));
     _exit(127);

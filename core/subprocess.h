@@ -13,8 +13,10 @@ namespace anyact::core {
 
 class Subprocess {
  public:
-  // Starts argv[0] (a path) with argv; stdout and stderr are inherited. Throws RuntimeError.
-  static Subprocess Start(const std::vector<std::string>& argv);
+  // Starts argv[0] (a path) with argv; stderr is inherited, stdout too unless stdout_path names
+  // a file to write it to. Throws RuntimeError.
+  static Subprocess Start(const std::vector<std::string>& argv,
+                          const std::string& stdout_path = "");
   Subprocess(Subprocess&& other) noexcept;
   Subprocess& operator=(Subprocess&& other) noexcept;
   Subprocess(const Subprocess&) = delete;

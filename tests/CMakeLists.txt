@@ -11,7 +11,7 @@ set_target_properties(transport_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE
 anyact_warnings(transport_peer)
 
 anyact_test(transport_interop_test
-  SOURCES integration/transport/interop_test.cc
+  SOURCES integration/transport/interop_test.cc integration/transport/writer_test.cc
   LIBS anyact_test_samples
   LABELS integration TIMEOUT 180)
 target_compile_definitions(transport_interop_test PRIVATE
@@ -28,3 +28,10 @@ anyact_test(idl_type_names_test
   SOURCES unit/idl/type_names_test.cc
   LIBS anyact_transport anyact_wire_fastdds anyact_wire_cyclonedds
   LABELS unit)
+
+anyact_test(tools_echo_test
+  SOURCES integration/tools/echo_test.cc
+  LIBS anyact_test_samples
+  LABELS integration TIMEOUT 120)
+target_compile_definitions(tools_echo_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
+add_dependencies(tools_echo_test anyact)

@@ -59,10 +59,9 @@ int RunPong(const BenchOptions& o) {
 
 std::vector<double> AnyactRoundTrips(Vendor ping, Vendor pong, uint32_t domain, size_t payload,
                                      const BenchOptions& o) {
-  auto child = core::Subprocess::Start({core::SelfExecutable(), "bench", "transport", "--role",
-                                        "pong", "--vendor",
-                                        std::string(transport::VendorName(pong)), "--domain",
-                                        std::to_string(domain)});
+  auto child = core::Subprocess::Start(
+      {core::SelfExecutable(), "bench", "transport", "--role", "pong", "--vendor",
+       std::string(transport::VendorName(pong)), "--domain", std::to_string(domain)});
   auto p = transport::Participant::Create(Config(ping, domain));
   std::mutex mu;
   std::condition_variable cv;
@@ -122,8 +121,8 @@ int RunBench(const BenchOptions& o) {
     rows.push_back({"bare Cyclone C", payload, RawCyclone(domain++, payload, o)});
     for (Vendor a : kVendors) {
       for (Vendor b : kVendors) {
-        const std::string name = fmt::format("anyact {} -> {}", transport::VendorName(a),
-                                             transport::VendorName(b));
+        const std::string name =
+            fmt::format("anyact {} -> {}", transport::VendorName(a), transport::VendorName(b));
         std::fprintf(stderr, ", %s", name.c_str());
         rows.push_back({name, payload, AnyactRoundTrips(a, b, domain++, payload, o)});
       }
@@ -132,20 +131,21 @@ int RunBench(const BenchOptions& o) {
   }
   std::printf("\nround trip on loopback, %d samples each (after %d warm-up), microseconds\n\n",
               o.samples, o.warmup);
-  std::printf("| %-30s | %8s | %8s | %8s | %6s | %10s | %12s |\n", "path", "payload", "p50",
-              "p99", "lost", "p50 / UDP", "p50 / Cyclone");
-  std::printf("|%s|%s|%s|%s|%s|%s|%s|\n", std::string(32, '-').c_str(),
+  std::printf("| %-32s | %8s | %8s | %8s | %6s | %10s | %13s |\n", "path", "payload", "p50", "p99",
+              "lost", "p50 / UDP", "p50 / Cyclone");
+  std::printf("|%s|%s|%s|%s|%s|%s|%s|\n", std::string(34, '-').c_str(),
               std::string(10, '-').c_str(), std::string(10, '-').c_str(),
               std::string(10, '-').c_str(), std::string(8, '-').c_str(),
-              std::string(12, '-').c_str(), std::string(14, '-').c_str());
+              std::string(12, '-').c_str(), std::string(15, '-').c_str());
   double udp = 0, raw = 0;
   for (const Row& r : rows) {
     const double p50 = core::Percentile(r.rtts, 50), p99 = core::Percentile(r.rtts, 99);
     if (r.path == "bare UDP") udp = p50;
     if (r.path == "bare Cyclone C") raw = p50;
-    std::printf("| %-30s | %8zu | %8.1f | %8.1f | %6d | %9.2fx | %11.2fx |\n", r.path.c_str(),
-                r.payload, p50, p99, o.samples - static_cast<int>(r.rtts.size()),
-                udp > 0 ? p50 / udp : 0.0, raw > 0 ? p50 / raw : 0.0);
+    const std::string vs_raw = r.path == "bare UDP" ? "-" : fmt::format("{:.2f}x", p50 / raw);
+    std::printf("| %-32s | %8zu | %8.1f | %8.1f | %6d | %9.2fx | %13s |\n", r.path.c_str(),
+                r.payload, p50, p99, o.samples - static_cast<int>(r.rtts.size()), p50 / udp,
+                vs_raw.c_str());
   }
   return 0;
 }

@@ -45,8 +45,10 @@ std::vector<double> UdpRoundTrips(size_t payload, int samples, int warmup) {
     for (;;) {
       sockaddr_in from;
       socklen_t len = sizeof(from);
-      const ssize_t n = recvfrom(echo_fd, buf, sizeof(buf), 0, reinterpret_cast<sockaddr*>(&from), &len);
-      if (n > 0) sendto(echo_fd, buf, static_cast<size_t>(n), 0, reinterpret_cast<sockaddr*>(&from), len);
+      const ssize_t n =
+          recvfrom(echo_fd, buf, sizeof(buf), 0, reinterpret_cast<sockaddr*>(&from), &len);
+      if (n > 0)
+        sendto(echo_fd, buf, static_cast<size_t>(n), 0, reinterpret_cast<sockaddr*>(&from), len);
     }
   }
   close(echo_fd);

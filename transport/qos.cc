@@ -32,6 +32,8 @@ Qos EventQos() {
   Qos q;
   q.name = "event";
   q.history = HistoryKind::kKeepAll;
+  // Transient-local for the same reason as StreamQos: no episode result may be lost.
+  q.durability = Durability::kTransientLocal;
   q.max_instances = 256;
   q.max_samples_per_instance = 64;
   q.max_samples = 256 * 64;
@@ -53,6 +55,9 @@ Qos StreamQos() {
   Qos q;
   q.name = "stream";
   q.history = HistoryKind::kKeepAll;
+  // A Cyclone DDS volatile reader drops what a foreign writer sent before the first heartbeat
+  // it processes; a transient-local one asks for it (see docs/dds-interop.md).
+  q.durability = Durability::kTransientLocal;
   q.max_instances = 64;
   q.max_samples_per_instance = 256;
   q.max_samples = 64 * 256;

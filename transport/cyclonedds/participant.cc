@@ -1,7 +1,6 @@
 // The Cyclone DDS backend: one dds participant per anyact Participant, one topic per name, and a
 // listener per reader that takes loaned samples, converts them and hands them to the ReaderCore.
 
-#include <cstdlib>
 #include <map>
 #include <mutex>
 
@@ -12,6 +11,7 @@
 #include "core/log.h"
 #include "transport/backend.h"
 #include "transport/cyclonedds/convert.h"
+#include "transport/cyclonedds/domain.h"
 
 namespace anyact::transport::detail {
 namespace {
@@ -19,61 +19,6 @@ namespace {
 using cyclone::WireOf;
 
 dds_duration_t ToDds(core::Duration d) { return d == kInfinite ? DDS_INFINITY : d.count(); }
-
-std::string DomainXml(const ParticipantConfig& c) {
-  const int loss_permille = static_cast<int>(c.test_loss * 1000.0 + 0.5);
-  std::string general, discovery;
-  if (c.discovery == Discovery::kLoopback) {
-    // `lo` has no multicast flag: unicast discovery to 127.0.0.1 over enough participant indices.
-    general =
-        "<Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"
-        "<AllowMulticast>false</AllowMulticast>";
-    discovery = fmt::format(
-        "<ParticipantIndex>auto</ParticipantIndex>"
-        "<MaxAutoParticipantIndex>{}</MaxAutoParticipantIndex>"
-        "<Peers><Peer address=\"127.0.0.1\"/></Peers>",
-        kMaxLoopbackParticipants);
-  } else {
-    if (!c.interface.empty()) {
-      general =
-          fmt::format("<Interfaces><NetworkInterface name=\"{}\"/></Interfaces>", c.interface);
-    }
-    if (!c.peers.empty()) {
-      discovery = "<Peers>";
-      for (const auto& p : c.peers) discovery += fmt::format("<Peer address=\"{}\"/>", p);
-      discovery += "</Peers>";
-    }
-  }
-  // ANYACT_CYCLONE_TRACE=FILE writes Cyclone's full protocol trace, for debugging interop.
-  std::string tracing;
-  if (const char* trace = std::getenv("ANYACT_CYCLONE_TRACE")) {
-    tracing = fmt::format(
-        "<Tracing><Category>trace</Category><OutputFile>{}</OutputFile></Tracing>", trace);
-  }
-  // Large UDP datagrams cut fragmentation overhead for 64 KiB samples; heartbeat as Fast DDS's.
-  return fmt::format(
-      "<CycloneDDS><Domain id=\"any\"><General>{}<MaxMessageSize>65500B</MaxMessageSize>"
-      "<FragmentSize>62000B</FragmentSize></General><Discovery>{}"
-      "<LeaseDuration>3s</LeaseDuration></Discovery><Internal>"
-      "<HeartbeatInterval>50ms</HeartbeatInterval>"
-      "<SocketReceiveBufferSize min=\"default\" max=\"4MiB\"/>"
-      "<Test><XmitLossiness>{}</XmitLossiness></Test></Internal>{}</Domain></CycloneDDS>",
-      general, discovery, loss_permille, tracing);
-}
-
-// One dds domain per domain id and process: the first participant's config sets it.
-void EnsureDomain(const ParticipantConfig& c) {
-  static std::mutex mu;
-  static std::map<uint32_t, dds_entity_t> domains;
-  std::lock_guard lock(mu);
-  if (domains.count(c.domain_id)) return;
-  const dds_entity_t d = dds_create_domain(c.domain_id, DomainXml(c).c_str());
-  if (d < 0 && d != DDS_RETCODE_PRECONDITION_NOT_MET) {
-    throw core::RuntimeError(
-        fmt::format("cyclonedds: cannot create domain {}: {}", c.domain_id, dds_strretcode(d)));
-  }
-  domains[c.domain_id] = d;
-}
 
 dds_qos_t* MakeQos(const Qos& q) {
   dds_qos_t* qos = dds_create_qos();
@@ -204,7 +149,7 @@ class CycloneParticipant : public ParticipantBackend,
                            public std::enable_shared_from_this<CycloneParticipant> {
  public:
   explicit CycloneParticipant(const ParticipantConfig& config) {
-    EnsureDomain(config);
+    cyclone::EnsureDomain(config);
     QosPtr qos(dds_create_qos());
     dds_qset_entity_name(qos.get(), config.name.c_str());
     participant_ = dds_create_participant(config.domain_id, qos.get(), nullptr);

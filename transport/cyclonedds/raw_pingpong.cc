@@ -57,16 +57,28 @@ bool TakeOne(const Endpoints& e, void** sample, dds_duration_t timeout) {
   }
 }
 
+// Replies from the data-available listener, on Cyclone's receive thread: the fastest bare echo.
+void OnPing(dds_entity_t reader, void* arg) {
+  const dds_entity_t writer = *static_cast<dds_entity_t*>(arg);
+  void* sample = nullptr;
+  dds_sample_info_t info;
+  while (dds_take(reader, &sample, &info, 1, 1) > 0) {
+    if (info.valid_data) dds_write(writer, sample);
+    dds_return_loan(reader, &sample, 1);
+    sample = nullptr;
+  }
+}
+
 }  // namespace
 
 void RunRawCyclonePong(uint32_t domain_id) {
-  const Endpoints e = Open(domain_id, kPingTopic, kPongTopic);
-  for (;;) {
-    void* sample = nullptr;
-    if (!TakeOne(e, &sample, DDS_SECS(1))) continue;
-    dds_write(e.writer, sample);
-    dds_return_loan(e.reader, &sample, 1);
-  }
+  static Endpoints e = Open(domain_id, kPingTopic, kPongTopic);
+  dds_listener_t* listener = dds_create_listener(&e.writer);
+  dds_lset_data_available(listener, &OnPing);
+  dds_set_listener(e.reader, listener);
+  dds_delete_listener(listener);
+  OnPing(e.reader, &e.writer);  // anything that arrived before the listener was set
+  for (;;) dds_sleepfor(DDS_SECS(1));
 }
 
 std::vector<double> RawCycloneRoundTrips(uint32_t domain_id, size_t payload, int samples,

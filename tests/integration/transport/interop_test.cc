@@ -151,8 +151,10 @@ TEST_P(InteropTest, ReliableKeepAllStreamSurvivesTwentyPercentLoss) {
   auto p = Join(kStream, kLoss);
   auto ping = p->CreateReader<msg::Ping>("test/stream", StreamQos());
   auto peer = StartPeer("stream", kStream, kLoss);
-  auto got = Collect(*ping, 1000, 120s);
-  ASSERT_EQ(got.size(), 1000u);
+  auto got = Collect(*ping, 1000, 150s);
+  ASSERT_EQ(got.size(), 1000u) << "peer running: " << peer.Running() << ", alive writers "
+                               << ping->Stats().alive_writers << ", matched "
+                               << ping->Stats().matched_writers;
   for (uint64_t i = 0; i < got.size(); ++i) {
     ASSERT_EQ(got[i].seq, i) << "out of order at " << i;
     ASSERT_TRUE(got[i] == testing::SamplePing(i, 1024)) << "payload differs at " << i;

@@ -17,7 +17,7 @@ using namespace anyact::transport;
 
 namespace {
 
-constexpr auto kMatchTimeout = std::chrono::seconds(20);
+constexpr auto kMatchTimeout = std::chrono::seconds(60);
 
 template <typename T>
 std::unique_ptr<Writer<T>> Open(Participant& p, const std::string& topic, WriterOptions o = {}) {

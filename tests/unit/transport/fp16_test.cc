@@ -19,9 +19,9 @@ TEST(Fp16Test, KnownBitPatterns) {
   EXPECT_EQ(FloatToHalf(1.f), 0x3c00);
   EXPECT_EQ(FloatToHalf(-2.f), 0xc000);
   EXPECT_EQ(FloatToHalf(65504.f), 0x7bff);
-  EXPECT_EQ(FloatToHalf(1e6f), 0x7c00);        // overflow to infinity
-  EXPECT_EQ(FloatToHalf(5.9604645e-08f), 1);   // smallest subnormal
-  EXPECT_EQ(FloatToHalf(1e-10f), 0);           // underflow to zero
+  EXPECT_EQ(FloatToHalf(1e6f), 0x7c00);       // overflow to infinity
+  EXPECT_EQ(FloatToHalf(5.9604645e-08f), 1);  // smallest subnormal
+  EXPECT_EQ(FloatToHalf(1e-10f), 0);          // underflow to zero
 }
 
 TEST(Fp16Test, RoundsToNearestEven) {

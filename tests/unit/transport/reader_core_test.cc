@@ -38,7 +38,8 @@ TEST(ReaderCoreTest, FullQueueDropsTheOldestAndCountsIt) {
 
 TEST(ReaderCoreTest, CallbackModeBypassesTheQueue) {
   std::vector<uint64_t> seen;
-  ReaderCore<msg::Ping> core("t", [&](const msg::Ping& p) { seen.push_back(p.seq); }, 3);
+  ReaderCore<msg::Ping> core(
+      "t", [&](const msg::Ping& p) { seen.push_back(p.seq); }, 3);
   core.Deliver(testing::SamplePing(7, 1));
   EXPECT_EQ(seen, std::vector<uint64_t>{7});
   std::vector<msg::Ping> out;

@@ -1,0 +1,60 @@
+// `anyact echo` as a user runs it: a separate process printing what this process publishes.
+
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "core/subprocess.h"
+#include "tests/integration/transport/samples.h"
+#include "transport/transport.h"
+
+namespace anyact::tools {
+namespace {
+
+using namespace std::chrono_literals;
+
+class EchoTest : public ::testing::TestWithParam<transport::Vendor> {};
+
+TEST_P(EchoTest, PrintsSamplesOfAStandardTopicAndExits) {
+  const uint32_t domain = testing::TestDomain(40 + static_cast<uint32_t>(GetParam()));
+  const std::string out = ::testing::TempDir() + "echo_" + std::to_string(domain) + ".txt";
+  const std::string vendor(transport::VendorName(GetParam()));
+  // Status topics are transient-local: echo started after the write still sees the sample.
+  transport::ParticipantConfig cfg;
+  cfg.vendor = GetParam();
+  cfg.domain_id = domain;
+  auto p = transport::Participant::Create(cfg);
+  auto writer = p->CreateWriter<msg::EmbodimentInfo>(transport::kEmbodimentInfoTopic,
+                                                     transport::StatusQos());
+  ASSERT_TRUE(writer->Write(testing::SampleEmbodimentInfo()).ok());
+  auto echo = core::Subprocess::Start({ANYACT_BIN, "echo", transport::kEmbodimentInfoTopic,
+                                       "--count", "1", "--timeout", "30", "--dds", vendor,
+                                       "--domain", std::to_string(domain)},
+                                      out);
+  ASSERT_EQ(echo.Wait(60s), 0);
+  std::ifstream f(out);
+  std::stringstream text;
+  text << f.rdbuf();
+  EXPECT_NE(text.str().find("EmbodimentInfo embodiment="), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("name=arm7_libero kind=0 action_dim=7 chunk=12 rate=20Hz"),
+            std::string::npos)
+      << text.str();
+}
+
+TEST_P(EchoTest, UnknownTopicWithoutTypeIsAClearError) {
+  auto echo = core::Subprocess::Start(
+      {ANYACT_BIN, "echo", "no/such/topic", "--dds", std::string(transport::VendorName(GetParam()))});
+  EXPECT_EQ(echo.Wait(30s), 2);  // bad configuration, reported on stderr
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, EchoTest,
+                         ::testing::Values(transport::Vendor::kFastDds,
+                                           transport::Vendor::kCycloneDds),
+                         [](const auto& p) {
+                           return std::string(transport::VendorName(p.param));
+                         });
+
+}  // namespace
+}  // namespace anyact::tools
