@@ -1,6 +1,7 @@
 #include "transport/fastdds/convert.h"
 
 #include "transport/embedding_codec.h"
+#include "transport/wire_fields.h"
 
 namespace anyact::transport::fast {
 namespace {
@@ -31,205 +32,62 @@ void Encode(const std::vector<float>& values, msg::Precision p, std::vector<uint
   msg::EncodeEmbeddings(values, p, out.data());
 }
 
-}  // namespace
-
-void ToWire(const msg::Observation& in, w::Observation* out) {
-  out->embodiment_id(in.embodiment_id);
-  out->episode_id(in.episode_id);
-  out->step(in.step);
-  out->request_id(in.request_id);
-  out->stamp_ns(in.stamp_ns);
-  PutString(in.instruction, out->instruction());
-  out->image_width(in.image_width);
-  out->image_height(in.image_height);
-  out->image_channels(in.image_channels);
-  out->image_encoding(static_cast<uint8_t>(in.image_encoding));
-  out->image() = in.image;
-  out->proprio() = in.proprio;
-  out->has_history(in.has_history);
-  out->history_tokens() = in.history_tokens;
-}
-
-bool FromWire(const w::Observation& in, msg::Observation* out, std::string*) {
-  out->embodiment_id = in.embodiment_id();
-  out->episode_id = in.episode_id();
-  out->step = in.step();
-  out->request_id = in.request_id();
-  out->stamp_ns = in.stamp_ns();
-  out->instruction = GetString(in.instruction());
-  out->image_width = in.image_width();
-  out->image_height = in.image_height();
-  out->image_channels = in.image_channels();
-  out->image_encoding = static_cast<msg::ImageEncoding>(in.image_encoding());
-  out->image = in.image();
-  out->proprio = in.proprio();
-  out->has_history = in.has_history();
-  out->history_tokens = in.history_tokens();
+// The fields outside the one-to-one lists; nothing for most types.
+template <typename M, typename W>
+void PutRest(const M&, W*) {}
+template <typename W, typename M>
+bool GetRest(const W&, M*, std::string*) {
   return true;
 }
 
-void ToWire(const msg::LatentAction& in, w::LatentAction* out) {
-  out->embodiment_id(in.embodiment_id);
-  out->episode_id(in.episode_id);
-  out->step(in.step);
-  out->request_id(in.request_id);
-  out->tokens() = in.tokens;
-  out->embed_dim(in.embed_dim);
-  out->num_visual(in.num_visual);
-  out->precision(static_cast<uint8_t>(in.precision));
+void PutRest(const msg::LatentAction& in, w::LatentAction* out) {
   Encode(in.action_embeddings, in.precision, out->action_embeddings());
   Encode(in.visual_embeddings, in.precision, out->visual_embeddings());
-  PutString(in.model_version, out->model_version());
-  out->server_stamp_ns(in.server_stamp_ns);
-  out->queue_us(in.queue_us);
-  out->model_us(in.model_us);
 }
 
-bool FromWire(const w::LatentAction& in, msg::LatentAction* out, std::string* why) {
-  out->embodiment_id = in.embodiment_id();
-  out->episode_id = in.episode_id();
-  out->step = in.step();
-  out->request_id = in.request_id();
-  out->tokens = in.tokens();
-  out->embed_dim = in.embed_dim();
-  out->num_visual = in.num_visual();
-  out->precision = static_cast<msg::Precision>(in.precision());
-  out->model_version = GetString(in.model_version());
-  out->server_stamp_ns = in.server_stamp_ns();
-  out->queue_us = in.queue_us();
-  out->model_us = in.model_us();
+bool GetRest(const w::LatentAction& in, msg::LatentAction* out, std::string* why) {
   const auto& a = in.action_embeddings();
   const auto& v = in.visual_embeddings();
   return msg::DecodeEmbeddings(a.data(), a.size(), out->precision, &out->action_embeddings, why) &&
          msg::DecodeEmbeddings(v.data(), v.size(), out->precision, &out->visual_embeddings, why);
 }
 
-void ToWire(const msg::EmbodimentInfo& in, w::EmbodimentInfo* out) {
-  out->embodiment_id(in.embodiment_id);
-  PutString(in.name, out->name());
-  out->kind(static_cast<uint8_t>(in.kind));
-  out->action_dim(in.action_dim);
-  out->chunk_size(in.chunk_size);
-  out->control_rate_hz(in.control_rate_hz);
-  PutString(in.camera, out->camera());
-  out->image_width(in.image_width);
-  out->image_height(in.image_height);
-  PutString(in.decoder_version, out->decoder_version());
-  out->stamp_ns(in.stamp_ns);
-}
-
-bool FromWire(const w::EmbodimentInfo& in, msg::EmbodimentInfo* out, std::string*) {
-  out->embodiment_id = in.embodiment_id();
-  out->name = GetString(in.name());
-  out->kind = static_cast<msg::EmbodimentKind>(in.kind());
-  out->action_dim = in.action_dim();
-  out->chunk_size = in.chunk_size();
-  out->control_rate_hz = in.control_rate_hz();
-  out->camera = GetString(in.camera());
-  out->image_width = in.image_width();
-  out->image_height = in.image_height();
-  out->decoder_version = GetString(in.decoder_version());
-  out->stamp_ns = in.stamp_ns();
-  return true;
-}
-
-void ToWire(const msg::ServerStatus& in, w::ServerStatus* out) {
-  out->server_id(in.server_id);
-  PutString(in.model_version, out->model_version());
-  out->state(static_cast<uint8_t>(in.state));
-  out->queue_depth(in.queue_depth);
-  out->requests_served(in.requests_served);
-  out->requests_rejected(in.requests_rejected);
-  out->batches(in.batches);
-  out->mean_batch_size(in.mean_batch_size);
-  out->latency_p50_ms(in.latency_p50_ms);
-  out->latency_p99_ms(in.latency_p99_ms);
-  out->stamp_ns(in.stamp_ns);
-}
-
-bool FromWire(const w::ServerStatus& in, msg::ServerStatus* out, std::string*) {
-  out->server_id = in.server_id();
-  out->model_version = GetString(in.model_version());
-  out->state = static_cast<msg::ServerState>(in.state());
-  out->queue_depth = in.queue_depth();
-  out->requests_served = in.requests_served();
-  out->requests_rejected = in.requests_rejected();
-  out->batches = in.batches();
-  out->mean_batch_size = in.mean_batch_size();
-  out->latency_p50_ms = in.latency_p50_ms();
-  out->latency_p99_ms = in.latency_p99_ms();
-  out->stamp_ns = in.stamp_ns();
-  return true;
-}
-
-void ToWire(const msg::EpisodeEvent& in, w::EpisodeEvent* out) {
-  out->embodiment_id(in.embodiment_id);
-  out->episode_id(in.episode_id);
-  out->event(static_cast<uint8_t>(in.event));
-  PutString(in.suite, out->suite());
-  PutString(in.task, out->task());
-  out->trial(in.trial);
-  out->success(in.success);
-  out->steps(in.steps);
+void PutRest(const msg::EpisodeEvent& in, w::EpisodeEvent* out) {
   out->metrics().resize(in.metrics.size());
   for (size_t i = 0; i < in.metrics.size(); ++i) {
     PutString(in.metrics[i].name, out->metrics()[i].name());
     out->metrics()[i].value(in.metrics[i].value);
   }
-  out->stamp_ns(in.stamp_ns);
 }
 
-bool FromWire(const w::EpisodeEvent& in, msg::EpisodeEvent* out, std::string*) {
-  out->embodiment_id = in.embodiment_id();
-  out->episode_id = in.episode_id();
-  out->event = static_cast<msg::EpisodeEventKind>(in.event());
-  out->suite = GetString(in.suite());
-  out->task = GetString(in.task());
-  out->trial = in.trial();
-  out->success = in.success();
-  out->steps = in.steps();
+bool GetRest(const w::EpisodeEvent& in, msg::EpisodeEvent* out, std::string*) {
   out->metrics.clear();
   for (const auto& m : in.metrics()) out->metrics.push_back({GetString(m.name()), m.value()});
-  out->stamp_ns = in.stamp_ns();
   return true;
 }
 
-void ToWire(const msg::ActionChunk& in, w::ActionChunk* out) {
-  out->embodiment_id(in.embodiment_id);
-  out->episode_id(in.episode_id);
-  out->step(in.step);
-  out->request_id(in.request_id);
-  out->action_dim(in.action_dim);
-  out->chunk_size(in.chunk_size);
-  out->actions() = in.actions;
-  out->stamp_ns(in.stamp_ns);
-}
+}  // namespace
 
-bool FromWire(const w::ActionChunk& in, msg::ActionChunk* out, std::string*) {
-  out->embodiment_id = in.embodiment_id();
-  out->episode_id = in.episode_id();
-  out->step = in.step();
-  out->request_id = in.request_id();
-  out->action_dim = in.action_dim();
-  out->chunk_size = in.chunk_size();
-  out->actions = in.actions();
-  out->stamp_ns = in.stamp_ns();
-  return true;
-}
+#define PUT_S(f) out->f(in.f);
+#define PUT_STR(f) PutString(in.f, out->f());
+#define PUT_E(f) out->f(static_cast<uint8_t>(in.f));
+#define PUT_SEQ(f) out->f() = in.f;
+#define PUT_TOK(f) out->f() = in.f;
+#define GET_S(f) out->f = in.f();
+#define GET_STR(f) out->f = GetString(in.f());
+#define GET_E(f) out->f = static_cast<decltype(out->f)>(in.f());
+#define GET_SEQ(f) out->f = in.f();
+#define GET_TOK(f) out->f = in.f();
 
-void ToWire(const msg::Ping& in, w::Ping* out) {
-  out->sender_id(in.sender_id);
-  out->seq(in.seq);
-  out->stamp_ns(in.stamp_ns);
-  out->payload() = in.payload;
-}
-
-bool FromWire(const w::Ping& in, msg::Ping* out, std::string*) {
-  out->sender_id = in.sender_id();
-  out->seq = in.seq();
-  out->stamp_ns = in.stamp_ns();
-  out->payload = in.payload();
-  return true;
-}
+#define ANYACT_FAST_CONVERT_DEF(T)                               \
+  void ToWire(const msg::T& in, w::T* out) {                     \
+    ANYACT_FIELDS_##T(PUT_S, PUT_STR, PUT_E, PUT_SEQ, PUT_TOK);  \
+    PutRest(in, out);                                            \
+  }                                                              \
+  bool FromWire(const w::T& in, msg::T* out, std::string* why) { \
+    ANYACT_FIELDS_##T(GET_S, GET_STR, GET_E, GET_SEQ, GET_TOK);  \
+    return GetRest(in, out, why);                                \
+  }
+ANYACT_WIRE_TYPES(ANYACT_FAST_CONVERT_DEF)
 
 }  // namespace anyact::transport::fast

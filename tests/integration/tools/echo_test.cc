@@ -26,35 +26,33 @@ TEST_P(EchoTest, PrintsSamplesOfAStandardTopicAndExits) {
   cfg.vendor = GetParam();
   cfg.domain_id = domain;
   auto p = transport::Participant::Create(cfg);
-  auto writer = p->CreateWriter<msg::EmbodimentInfo>(transport::kEmbodimentInfoTopic,
-                                                     transport::StatusQos());
+  auto writer =
+      p->CreateWriter<msg::EmbodimentInfo>(transport::kEmbodimentInfoTopic, transport::StatusQos());
   ASSERT_TRUE(writer->Write(testing::SampleEmbodimentInfo()).ok());
-  auto echo = core::Subprocess::Start({ANYACT_BIN, "echo", transport::kEmbodimentInfoTopic,
-                                       "--count", "1", "--timeout", "30", "--dds", vendor,
-                                       "--domain", std::to_string(domain)},
-                                      out);
+  auto echo = core::Subprocess::Start(
+      {ANYACT_BIN, "echo", transport::kEmbodimentInfoTopic, "--count", "1", "--timeout", "30",
+       "--dds", vendor, "--domain", std::to_string(domain)},
+      out);
   ASSERT_EQ(echo.Wait(60s), 0);
   std::ifstream f(out);
   std::stringstream text;
   text << f.rdbuf();
   EXPECT_NE(text.str().find("EmbodimentInfo embodiment="), std::string::npos) << text.str();
-  EXPECT_NE(text.str().find("name=arm7_libero kind=0 action_dim=7 chunk=12 rate=20Hz"),
+  EXPECT_NE(text.str().find("name=planar_nav kind=1 action_dim=4 chunk=4 rate=5Hz"),
             std::string::npos)
       << text.str();
 }
 
 TEST_P(EchoTest, UnknownTopicWithoutTypeIsAClearError) {
-  auto echo = core::Subprocess::Start(
-      {ANYACT_BIN, "echo", "no/such/topic", "--dds", std::string(transport::VendorName(GetParam()))});
+  auto echo = core::Subprocess::Start({ANYACT_BIN, "echo", "no/such/topic", "--dds",
+                                       std::string(transport::VendorName(GetParam()))});
   EXPECT_EQ(echo.Wait(30s), 2);  // bad configuration, reported on stderr
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, EchoTest,
                          ::testing::Values(transport::Vendor::kFastDds,
                                            transport::Vendor::kCycloneDds),
-                         [](const auto& p) {
-                           return std::string(transport::VendorName(p.param));
-                         });
+                         [](const auto& p) { return std::string(transport::VendorName(p.param)); });
 
 }  // namespace
 }  // namespace anyact::tools

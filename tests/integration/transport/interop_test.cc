@@ -81,7 +81,10 @@ TEST_P(InteropTest, EveryTypeRoundTripsFieldExact) {
   auto chunk = p->CreateReader<msg::ActionChunk>("test/ActionChunk", StreamQos());
   auto ping = p->CreateReader<msg::Ping>("test/Ping", StreamQos());
   auto peer = StartPeer("types", kTypes);
-  ExpectOne(*obs, testing::SampleObservation(42, 1));
+  auto frames = Collect(*obs, 2, 30s);
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_TRUE(frames[0] == testing::SampleObservation(42, 1)) << msg::Describe(frames[0]);
+  EXPECT_TRUE(frames[1] == testing::SampleJpegObservation()) << msg::Describe(frames[1]);
   auto las = Collect(*la, 2, 30s);
   ASSERT_EQ(las.size(), 2u);
   EXPECT_TRUE(las[0] == testing::SampleLatentAction(msg::Precision::kFp32));

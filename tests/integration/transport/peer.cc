@@ -46,6 +46,7 @@ void Types(Participant& p) {
   auto chunk = Open<msg::ActionChunk>(p, "test/ActionChunk");
   auto ping = Open<msg::Ping>(p, "test/Ping");
   Put(*obs, testing::SampleObservation(42, 1));
+  Put(*obs, testing::SampleJpegObservation());
   Put(*la, testing::SampleLatentAction(msg::Precision::kFp32));
   Put(*la, testing::SampleLatentAction(msg::Precision::kFp16));
   Put(*info, testing::SampleEmbodimentInfo());

@@ -24,6 +24,14 @@ msg::Observation SampleObservation(uint32_t embodiment_id, uint32_t step) {
   return m;
 }
 
+msg::Observation SampleJpegObservation() {
+  msg::Observation m = SampleObservation(43, 2);
+  m.image_encoding = msg::ImageEncoding::kJpeg;  // not the enum's zero, so a lost field shows
+  m.image = {0xff, 0xd8, 0xff, 0xe0, 1, 2, 3, 0xff, 0xd9};
+  m.has_history = false;
+  return m;
+}
+
 msg::LatentAction SampleLatentAction(msg::Precision precision) {
   msg::LatentAction m;
   m.embodiment_id = 42;
@@ -46,13 +54,13 @@ msg::LatentAction SampleLatentAction(msg::Precision precision) {
 
 msg::EmbodimentInfo SampleEmbodimentInfo() {
   msg::EmbodimentInfo m;
-  m.name = "arm7_libero";
+  m.name = "planar_nav";
   m.embodiment_id = msg::EmbodimentIdFromName(m.name);
-  m.kind = msg::EmbodimentKind::kArm;
-  m.action_dim = 7;
-  m.chunk_size = 12;
-  m.control_rate_hz = 20.0f;
-  m.camera = "agentview";
+  m.kind = msg::EmbodimentKind::kNavigation;  // not the enum's zero, so a lost field shows
+  m.action_dim = 4;
+  m.chunk_size = 4;
+  m.control_rate_hz = 5.0f;
+  m.camera = "egocentric";
   m.image_width = 128;
   m.image_height = 128;
   m.decoder_version = "decoder-test-v2";

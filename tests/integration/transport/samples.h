@@ -7,6 +7,8 @@
 namespace anyact::testing {
 
 msg::Observation SampleObservation(uint32_t embodiment_id, uint32_t step);
+// A compressed frame: exercises image_encoding, which the raw sample leaves at its zero.
+msg::Observation SampleJpegObservation();
 msg::LatentAction SampleLatentAction(msg::Precision precision);
 msg::EmbodimentInfo SampleEmbodimentInfo();
 msg::ServerStatus SampleServerStatus();

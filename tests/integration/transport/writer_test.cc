@@ -30,8 +30,7 @@ TEST_P(WriterTest, OutOfBoundSequenceIsRejectedBeforeTheWireAndCounted) {
   bad.proprio.assign(65, 0.5f);
   const core::Status s = writer->Write(bad);
   EXPECT_EQ(s.code(), core::StatusCode::kInvalidArgument);
-  EXPECT_EQ(s.message(),
-            "test/writer: Observation: proprio has 65 elements, at most 64 allowed");
+  EXPECT_EQ(s.message(), "test/writer: Observation: proprio has 65 elements, at most 64 allowed");
   EXPECT_EQ(writer->rejected(), 1u);
   // The writer keeps working, and only the valid sample arrives.
   ASSERT_TRUE(writer->Write(testing::SampleObservation(5, 1)).ok());
