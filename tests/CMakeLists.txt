@@ -35,3 +35,12 @@ anyact_test(tools_echo_test
   LABELS integration TIMEOUT 120)
 target_compile_definitions(tools_echo_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
 add_dependencies(tools_echo_test anyact)
+
+# Needs root (network namespaces); skips itself otherwise.
+anyact_test(transport_network_test
+  SOURCES integration/transport/network_discovery_test.cc
+  LIBS anyact_test_samples
+  LABELS integration TIMEOUT 150)
+target_compile_definitions(transport_network_test PRIVATE
+  ANYACT_PEER_PATH="$<TARGET_FILE:transport_peer>" ANYACT_BIN="$<TARGET_FILE:anyact>")
+add_dependencies(transport_network_test transport_peer anyact)

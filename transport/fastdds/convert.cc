@@ -76,17 +76,17 @@ bool GetRest(const w::EpisodeEvent& in, msg::EpisodeEvent* out, std::string*) {
 #define GET_S(f) out->f = in.f();
 #define GET_STR(f) out->f = GetString(in.f());
 #define GET_E(f) out->f = static_cast<decltype(out->f)>(in.f());
-#define GET_SEQ(f) out->f = in.f();
+#define GET_SEQ(f) out->f = std::move(in.f());
 #define GET_TOK(f) out->f = in.f();
 
-#define ANYACT_FAST_CONVERT_DEF(T)                               \
-  void ToWire(const msg::T& in, w::T* out) {                     \
-    ANYACT_FIELDS_##T(PUT_S, PUT_STR, PUT_E, PUT_SEQ, PUT_TOK);  \
-    PutRest(in, out);                                            \
-  }                                                              \
-  bool FromWire(const w::T& in, msg::T* out, std::string* why) { \
-    ANYACT_FIELDS_##T(GET_S, GET_STR, GET_E, GET_SEQ, GET_TOK);  \
-    return GetRest(in, out, why);                                \
+#define ANYACT_FAST_CONVERT_DEF(T)                              \
+  void ToWire(const msg::T& in, w::T* out) {                    \
+    ANYACT_FIELDS_##T(PUT_S, PUT_STR, PUT_E, PUT_SEQ, PUT_TOK); \
+    PutRest(in, out);                                           \
+  }                                                             \
+  bool FromWire(w::T& in, msg::T* out, std::string* why) {      \
+    ANYACT_FIELDS_##T(GET_S, GET_STR, GET_E, GET_SEQ, GET_TOK); \
+    return GetRest(in, out, why);                               \
   }
 ANYACT_WIRE_TYPES(ANYACT_FAST_CONVERT_DEF)
 

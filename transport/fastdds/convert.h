@@ -20,9 +20,10 @@ struct WireOf;
 ANYACT_WIRE_TYPES(ANYACT_FAST_WIRE)
 #undef ANYACT_FAST_WIRE
 
+// FromWire moves the sequences out of the wire sample, which the caller reuses as scratch.
 #define ANYACT_FAST_CONVERT(T)                           \
   void ToWire(const msg::T& in, ::anyact::wire::T* out); \
-  bool FromWire(const ::anyact::wire::T& in, msg::T* out, std::string* why);
+  bool FromWire(::anyact::wire::T& in, msg::T* out, std::string* why);
 ANYACT_WIRE_TYPES(ANYACT_FAST_CONVERT)
 #undef ANYACT_FAST_CONVERT
 

@@ -1,5 +1,5 @@
 // The writing side of the transport interop tests, as its own process:
-//   transport_peer CASE VENDOR DOMAIN [LOSS]
+//   transport_peer CASE VENDOR DOMAIN [LOSS [DISCOVERY]]
 // It writes the case's samples once a reader has matched, then stays alive until killed.
 
 #include <chrono>
@@ -89,6 +89,13 @@ void Alive(Participant& p) {
   std::this_thread::sleep_for(std::chrono::hours(1));
 }
 
+// A status sample on the standard topic; transient-local, so a reader that comes later gets it.
+void Announce(Participant& p) {
+  auto info = p.CreateWriter<msg::EmbodimentInfo>(kEmbodimentInfoTopic, StatusQos());
+  Put(*info, testing::SampleEmbodimentInfo());
+  std::this_thread::sleep_for(std::chrono::hours(1));
+}
+
 // Bypasses validation to put bad samples on the wire; the receiver must reject each one.
 void Malformed(Participant& p) {
   WriterOptions unchecked;
@@ -116,7 +123,7 @@ void Malformed(Participant& p) {
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: transport_peer CASE VENDOR DOMAIN [LOSS]\n");
+    std::fprintf(stderr, "usage: transport_peer CASE VENDOR DOMAIN [LOSS [DISCOVERY]]\n");
     return 2;
   }
   core::InitLogging("peer", "warn");
@@ -124,6 +131,7 @@ int main(int argc, char** argv) {
   c.vendor = ParseVendor(argv[2]);
   c.domain_id = static_cast<uint32_t>(std::atoi(argv[3]));
   c.test_loss = argc > 4 ? std::atof(argv[4]) : 0.0;
+  if (argc > 5) c.discovery = ParseDiscovery(argv[5]);
   c.name = std::string("peer-") + argv[1];
   auto participant = Participant::Create(c);
   const std::string which = argv[1];
@@ -139,6 +147,8 @@ int main(int argc, char** argv) {
     Alive(*participant);
   else if (which == "malformed")
     Malformed(*participant);
+  else if (which == "announce")
+    Announce(*participant);
   else {
     std::fprintf(stderr, "peer: unknown case %s\n", which.c_str());
     return 2;
