@@ -8,7 +8,7 @@ packages=(
   # DDS: both vendors, their code generators and tools
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools cyclonedds-dev cyclonedds-tools
   # simulation and rendering on the CPU
-  libmujoco-dev libqhull-dev libosmesa6-dev libegl-dev libbox2d-dev
+  libmujoco-dev libqhull-dev libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libbox2d-dev
   # maths, vision, learning
   libeigen3-dev libopencv-dev libtorch-dev libopenblas0-pthread
   # data, config, logging, command line, tests, benchmarks

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "core/error.h"
 #include "core/stats.h"
 #include "core/subprocess.h"
 #include "tools/dds_options.h"
@@ -110,6 +111,12 @@ int RunBench(const BenchOptions& o) {
   if (o.role == "raw-pong") {
     transport::RunRawCyclonePong(o.domain);
     return 0;
+  }
+  for (size_t payload : o.payloads) {
+    if (payload == 0 || payload > 65507) {
+      throw core::ConfigError("bench transport", "--payloads", std::to_string(payload),
+                              "must be in 1..65507 (one UDP datagram, for the UDP baseline)");
+    }
   }
   const Vendor kVendors[] = {Vendor::kFastDds, Vendor::kCycloneDds};
   std::vector<Row> rows;
