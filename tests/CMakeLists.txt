@@ -44,3 +44,8 @@ anyact_test(transport_network_test
 target_compile_definitions(transport_network_test PRIVATE
   ANYACT_PEER_PATH="$<TARGET_FILE:transport_peer>" ANYACT_BIN="$<TARGET_FILE:anyact>")
 add_dependencies(transport_network_test transport_peer anyact)
+
+anyact_test(planar_nav_unit_test
+  SOURCES unit/sim_clients/planar_nav/metrics_test.cc unit/sim_clients/planar_nav/world_test.cc
+  LIBS anyact_planar_nav
+  LABELS unit)

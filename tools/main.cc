@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.add_option("--log-level", log_level, "debug, info, warn or error")->capture_default_str();
   anyact::tools::RegisterEcho(app);
   anyact::tools::RegisterBench(app);
+  anyact::tools::RegisterSim(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,97 @@
+// anyact sim nav: look at a generated house from the agent's camera and from above, optionally
+// after a sequence of actions (F forward, L left, R right, S stop), as a PNG or an MP4.
+
+#include <cstdio>
+#include <memory>
+
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "core/error.h"
+#include "sim_clients/planar_nav/camera.h"
+#include "sim_clients/planar_nav/map_view.h"
+#include "sim_clients/planar_nav/world.h"
+#include "tools/verbs.h"
+
+namespace anyact::tools {
+namespace {
+
+namespace nav = anyact::sim::nav;
+
+struct SimNavOptions {
+  uint64_t seed = 1;
+  std::string actions;
+  std::string render = "nav.png";
+  int size = 128;
+};
+
+nav::Action ParseAction(char c) {
+  switch (c) {
+    case 'F': return nav::Action::kMoveForward;
+    case 'L': return nav::Action::kTurnLeft;
+    case 'R': return nav::Action::kTurnRight;
+    case 'S': return nav::Action::kStop;
+  }
+  throw core::ConfigError("sim nav", "--actions", std::string(1, c), "letters are F, L, R, S");
+}
+
+int RunSimNav(const SimNavOptions& o) {
+  const nav::FloorPlan plan = nav::GenerateFloorPlan(o.seed);
+  nav::World world(plan);
+  // Start in the middle of the hallway, looking along it.
+  const nav::Pose start{plan.rooms[0].bounds.Center(), 0};
+  world.Reset(start);
+  nav::CameraParams cp;
+  cp.width = cp.height = o.size;
+  nav::Camera camera(cp);
+  const bool video = o.render.size() > 4 && o.render.substr(o.render.size() - 4) == ".mp4";
+  cv::VideoWriter writer;
+  std::vector<nav::Vec2> path{start.position};
+  nav::Frame frame;
+  cv::Mat map, view;
+  auto draw = [&] {
+    camera.Render(world, world.pose(), &frame);
+    nav::DrawMap(plan, path, nullptr, world.pose(), 40, &map);
+    nav::ComposeView(frame, map, &view);
+    if (video) {
+      if (!writer.isOpened() &&
+          !writer.open(o.render, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 5, view.size())) {
+        throw core::RuntimeError("cannot open video " + o.render);
+      }
+      writer.write(view);
+    }
+  };
+  draw();
+  int blocked = 0;
+  for (char c : o.actions) {
+    blocked += world.Step(ParseAction(c));
+    path.push_back(world.pose().position);
+    if (video) draw();
+  }
+  if (!video) {
+    draw();
+    nav::WritePng(o.render, view);
+  }
+  std::printf("house %llu: %zu rooms, %zu walls, %zu pieces of furniture; %zu actions, %d blocked;"
+              " wrote %s\n",
+              static_cast<unsigned long long>(o.seed), plan.rooms.size(), plan.walls.size(),
+              plan.furniture.size(), o.actions.size(), blocked, o.render.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void RegisterSim(CLI::App& app) {
+  auto* sim = app.add_subcommand("sim", "Run a simulator and look at it");
+  sim->require_subcommand(1);
+  auto* sub = sim->add_subcommand("nav", "A generated house from the agent's camera and above");
+  auto o = std::make_shared<SimNavOptions>();
+  sub->add_option("--seed", o->seed, "house seed")->capture_default_str();
+  sub->add_option("--actions", o->actions, "actions to take: F forward, L left, R right, S stop");
+  sub->add_option("--render", o->render, "output .png (last frame) or .mp4 (every step)")
+      ->capture_default_str();
+  sub->add_option("--size", o->size, "camera image size in pixels")->capture_default_str();
+  SetAction(sub, [o] { return RunSimNav(*o); });
+}
+
+}  // namespace anyact::tools
