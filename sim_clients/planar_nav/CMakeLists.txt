@@ -3,7 +3,7 @@ find_package(box2d REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 add_library(anyact_planar_nav
-  floor_plan.cc world.cc camera.cc map_view.cc metrics.cc)
+  floor_plan.cc world.cc camera.cc map_view.cc geodesic.cc expert.cc metrics.cc)
 target_include_directories(anyact_planar_nav PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(anyact_planar_nav PUBLIC anyact_core box2d::box2d PRIVATE ${OpenCV_LIBS})
 anyact_warnings(anyact_planar_nav)
