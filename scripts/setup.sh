@@ -12,7 +12,7 @@ packages=(
   # maths, vision, learning
   libeigen3-dev libopencv-dev libtorch-dev libopenblas0-pthread
   # data, config, logging, command line, tests, benchmarks
-  libhdf5-dev libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev
+  libhdf5-dev libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -48,5 +48,6 @@ add_dependencies(transport_network_test transport_peer anyact)
 anyact_test(planar_nav_unit_test
   SOURCES unit/sim_clients/planar_nav/metrics_test.cc unit/sim_clients/planar_nav/world_test.cc
           unit/sim_clients/planar_nav/geodesic_test.cc
+          unit/sim_clients/planar_nav/episodes_test.cc unit/sim_clients/planar_nav/instructions_test.cc
   LIBS anyact_planar_nav
   LABELS unit)

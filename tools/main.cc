@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   anyact::tools::RegisterEcho(app);
   anyact::tools::RegisterBench(app);
   anyact::tools::RegisterSim(app);
+  anyact::tools::RegisterDatagen(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

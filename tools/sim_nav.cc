@@ -3,12 +3,14 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "core/error.h"
 #include "sim_clients/planar_nav/camera.h"
+#include "sim_clients/planar_nav/episode_io.h"
 #include "sim_clients/planar_nav/map_view.h"
 #include "sim_clients/planar_nav/world.h"
 #include "tools/verbs.h"
@@ -20,6 +22,9 @@ namespace nav = anyact::sim::nav;
 
 struct SimNavOptions {
   uint64_t seed = 1;
+  std::string episodes;  // a folder written by `anyact datagen nav-episodes`
+  std::string split = "val_unseen";
+  uint64_t episode = 0;
   std::string actions;
   std::string render = "nav.png";
   int size = 128;
@@ -27,19 +32,41 @@ struct SimNavOptions {
 
 nav::Action ParseAction(char c) {
   switch (c) {
-    case 'F': return nav::Action::kMoveForward;
-    case 'L': return nav::Action::kTurnLeft;
-    case 'R': return nav::Action::kTurnRight;
-    case 'S': return nav::Action::kStop;
+    case 'F':
+      return nav::Action::kMoveForward;
+    case 'L':
+      return nav::Action::kTurnLeft;
+    case 'R':
+      return nav::Action::kTurnRight;
+    case 'S':
+      return nav::Action::kStop;
   }
   throw core::ConfigError("sim nav", "--actions", std::string(1, c), "letters are F, L, R, S");
 }
 
 int RunSimNav(const SimNavOptions& o) {
-  const nav::FloorPlan plan = nav::GenerateFloorPlan(o.seed);
+  // An episode replays the expert's actions from its start; otherwise the given actions from the
+  // middle of the hallway, looking along it.
+  std::optional<nav::Episode> episode;
+  std::vector<nav::Action> actions;
+  if (!o.episodes.empty()) {
+    const nav::Split split = nav::ReadSplit(o.episodes, o.split);
+    for (const nav::Episode& e : split.episodes) {
+      if (e.episode_id == o.episode) episode = e;
+    }
+    if (!episode) {
+      throw core::ConfigError("sim nav", "--episode", std::to_string(o.episode),
+                              "not in " + o.episodes + "/" + o.split);
+    }
+    actions = split.ground_truth.at(o.episode).actions;
+    std::printf("episode %llu (house %llu): %s\n", static_cast<unsigned long long>(o.episode),
+                static_cast<unsigned long long>(episode->house_seed), episode->instruction.c_str());
+  }
+  for (char c : o.actions) actions.push_back(ParseAction(c));
+  const nav::FloorPlan plan = nav::GenerateFloorPlan(episode ? episode->house_seed : o.seed);
   nav::World world(plan);
-  // Start in the middle of the hallway, looking along it.
-  const nav::Pose start{plan.rooms[0].bounds.Center(), 0};
+  const nav::Pose start = episode ? episode->start : nav::Pose{plan.rooms[0].bounds.Center(), 0};
+  const nav::Vec2* goal = episode ? &episode->goal : nullptr;
   world.Reset(start);
   nav::CameraParams cp;
   cp.width = cp.height = o.size;
@@ -51,7 +78,7 @@ int RunSimNav(const SimNavOptions& o) {
   cv::Mat map, view;
   auto draw = [&] {
     camera.Render(world, world.pose(), &frame);
-    nav::DrawMap(plan, path, nullptr, world.pose(), 40, &map);
+    nav::DrawMap(plan, path, goal, world.pose(), 40, &map);
     nav::ComposeView(frame, map, &view);
     if (video) {
       if (!writer.isOpened() &&
@@ -63,8 +90,8 @@ int RunSimNav(const SimNavOptions& o) {
   };
   draw();
   int blocked = 0;
-  for (char c : o.actions) {
-    blocked += world.Step(ParseAction(c));
+  for (nav::Action a : actions) {
+    blocked += world.Step(a);
     path.push_back(world.pose().position);
     if (video) draw();
   }
@@ -72,10 +99,11 @@ int RunSimNav(const SimNavOptions& o) {
     draw();
     nav::WritePng(o.render, view);
   }
-  std::printf("house %llu: %zu rooms, %zu walls, %zu pieces of furniture; %zu actions, %d blocked;"
-              " wrote %s\n",
-              static_cast<unsigned long long>(o.seed), plan.rooms.size(), plan.walls.size(),
-              plan.furniture.size(), o.actions.size(), blocked, o.render.c_str());
+  std::printf(
+      "house %llu: %zu rooms, %zu walls, %zu pieces of furniture; %zu actions, %d blocked;"
+      " wrote %s\n",
+      static_cast<unsigned long long>(o.seed), plan.rooms.size(), plan.walls.size(),
+      plan.furniture.size(), actions.size(), blocked, o.render.c_str());
   return 0;
 }
 
@@ -87,6 +115,9 @@ void RegisterSim(CLI::App& app) {
   auto* sub = sim->add_subcommand("nav", "A generated house from the agent's camera and above");
   auto o = std::make_shared<SimNavOptions>();
   sub->add_option("--seed", o->seed, "house seed")->capture_default_str();
+  sub->add_option("--episodes", o->episodes, "episode folder from `anyact datagen nav-episodes`");
+  sub->add_option("--split", o->split, "split of --episodes")->capture_default_str();
+  sub->add_option("--episode", o->episode, "episode id: replays the expert's actions");
   sub->add_option("--actions", o->actions, "actions to take: F forward, L left, R right, S stop");
   sub->add_option("--render", o->render, "output .png (last frame) or .mp4 (every step)")
       ->capture_default_str();

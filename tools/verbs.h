@@ -11,6 +11,7 @@ namespace anyact::tools {
 void RegisterEcho(CLI::App& app);
 void RegisterBench(CLI::App& app);
 void RegisterSim(CLI::App& app);
+void RegisterDatagen(CLI::App& app);
 
 // Records the action of a parsed subcommand.
 void SetAction(CLI::App* sub, std::function<int()> action);

@@ -56,7 +56,8 @@ void Camera::Render(const World& world, const Pose& pose, Frame* frame) const {
     }
     for (auto it = hits.rbegin(); it != hits.rend(); ++it) {
       const double z = std::max(it->distance * std::cos(offset), 1e-3);
-      const int top = static_cast<int>(std::floor(horizon - (it->height - params_.eye_height) * focal / z));
+      const int top =
+          static_cast<int>(std::floor(horizon - (it->height - params_.eye_height) * focal / z));
       const int bottom = static_cast<int>(std::ceil(horizon + params_.eye_height * focal / z));
       const Rgb c = Shade(it->colour, z, std::abs(Dot(it->normal, light)));
       for (int y = std::max(top, 0); y < std::min(bottom, h); ++y) put(x, y, c, z);

@@ -11,12 +11,12 @@
 namespace anyact::sim::nav {
 
 struct CameraParams {
-  int width = 128;            // pixels
-  int height = 128;           // pixels
-  double hfov_deg = 90.0;     // horizontal field of view
-  double eye_height = 1.25;   // metres, habitat's camera height
-  double max_distance = 30;   // metres
-  bool depth = false;         // also fill Frame::depth
+  int width = 128;           // pixels
+  int height = 128;          // pixels
+  double hfov_deg = 90.0;    // horizontal field of view
+  double eye_height = 1.25;  // metres, habitat's camera height
+  double max_distance = 30;  // metres
+  bool depth = false;        // also fill Frame::depth
 };
 
 struct Frame {

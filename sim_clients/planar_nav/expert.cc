@@ -23,7 +23,8 @@ Rollout RunExpert(World* world, const GeodesicField& field, const ExpertParams& 
   int stuck = 0;
   while (static_cast<int>(r.actions.size()) < params.max_steps) {
     const Pose pose = world->pose();
-    while (next + 1 < plan.size() && Distance(pose.position, plan[next]) < params.waypoint_reached) {
+    while (next + 1 < plan.size() &&
+           Distance(pose.position, plan[next]) < params.waypoint_reached) {
       ++next;
     }
     Action a = Action::kStop;

@@ -13,10 +13,10 @@
 namespace anyact::sim::nav {
 
 struct ExpertParams {
-  double stop_distance = 0.2;      // metres: STOP once the goal is this close
-  double waypoint_reached = 0.2;   // metres: then head for the next corner
-  int max_steps = 500;             // VLN-CE's episode limit
-  int stuck_steps = 3;             // forward moves without progress before re-planning
+  double stop_distance = 0.2;     // metres: STOP once the goal is this close
+  double waypoint_reached = 0.2;  // metres: then head for the next corner
+  int max_steps = 500;            // VLN-CE's episode limit
+  int stuck_steps = 3;            // forward moves without progress before re-planning
 };
 
 // The action that turns towards, or moves to, target.

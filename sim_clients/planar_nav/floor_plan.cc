@@ -48,20 +48,29 @@ std::vector<FurnitureSpec> FurnitureOf(RoomType type) {
 
 Rgb FloorOf(RoomType type) {
   switch (type) {
-    case RoomType::kHallway: return {150, 130, 110};
-    case RoomType::kKitchen: return {200, 190, 170};
-    case RoomType::kLivingRoom: return {140, 100, 70};
-    case RoomType::kBedroom: return {170, 150, 190};
-    case RoomType::kBathroom: return {180, 210, 220};
-    case RoomType::kOffice: return {120, 120, 110};
-    case RoomType::kDiningRoom: return {160, 110, 80};
+    case RoomType::kHallway:
+      return {150, 130, 110};
+    case RoomType::kKitchen:
+      return {200, 190, 170};
+    case RoomType::kLivingRoom:
+      return {140, 100, 70};
+    case RoomType::kBedroom:
+      return {170, 150, 190};
+    case RoomType::kBathroom:
+      return {180, 210, 220};
+    case RoomType::kOffice:
+      return {120, 120, 110};
+    case RoomType::kDiningRoom:
+      return {160, 110, 80};
   }
   return {};
 }
 
 Rgb Jitter(Rgb c, std::mt19937_64& rng) {
   std::uniform_int_distribution<int> d(-12, 12);
-  auto f = [&](unsigned char v) { return static_cast<unsigned char>(std::clamp(v + d(rng), 0, 255)); };
+  auto f = [&](unsigned char v) {
+    return static_cast<unsigned char>(std::clamp(v + d(rng), 0, 255));
+  };
   return {f(c.r), f(c.g), f(c.b)};
 }
 
@@ -97,13 +106,20 @@ void AddWall(Vec2 a, Vec2 b, std::vector<double> gaps, double door, Rgb colour,
 
 const char* RoomTypeName(RoomType type) {
   switch (type) {
-    case RoomType::kHallway: return "hallway";
-    case RoomType::kKitchen: return "kitchen";
-    case RoomType::kLivingRoom: return "living room";
-    case RoomType::kBedroom: return "bedroom";
-    case RoomType::kBathroom: return "bathroom";
-    case RoomType::kOffice: return "office";
-    case RoomType::kDiningRoom: return "dining room";
+    case RoomType::kHallway:
+      return "hallway";
+    case RoomType::kKitchen:
+      return "kitchen";
+    case RoomType::kLivingRoom:
+      return "living room";
+    case RoomType::kBedroom:
+      return "bedroom";
+    case RoomType::kBathroom:
+      return "bathroom";
+    case RoomType::kOffice:
+      return "office";
+    case RoomType::kDiningRoom:
+      return "dining room";
   }
   return "room";
 }
@@ -125,9 +141,11 @@ FloorPlan GenerateFloorPlan(uint64_t seed, const FloorPlanParams& params) {
   const int north = rooms_per_side(rng), south = rooms_per_side(rng);
   const int most = std::max(north, south);
   const double length = most * Uniform(rng, 3.4, 4.6);  // hallway length
-  const double width = Uniform(rng, 1.2, 1.8);           // hallway width
+  const double width = Uniform(rng, 1.2, 1.8);          // hallway width
   const double door = params.door_width;
-  plan.rooms.push_back({RoomType::kHallway, "hallway", {{0, 0}, {length, width}},
+  plan.rooms.push_back({RoomType::kHallway,
+                        "hallway",
+                        {{0, 0}, {length, width}},
                         Jitter(FloorOf(RoomType::kHallway), rng)});
 
   // Every house has a kitchen, a living room, a bathroom and a bedroom; the rest vary.
@@ -157,7 +175,9 @@ FloorPlan GenerateFloorPlan(uint64_t seed, const FloorPlanParams& params) {
                          : Rect{{x, -depth}, {x + widths[i], 0}};
       const int k = ++count[type];
       const std::string base = RoomTypeName(type);
-      const std::string name = k == 1 ? base : (k == 2 ? "second " : "third ") + base;
+      static const char* const kOrdinal[] = {"",       "second ", "third ",   "fourth ",
+                                             "fifth ", "sixth ",  "seventh ", "eighth "};
+      const std::string name = std::string(kOrdinal[std::min(k, 8) - 1]) + base;
       plan.rooms.push_back({type, name, r, Jitter(FloorOf(type), rng)});
       const int index = static_cast<int>(plan.rooms.size()) - 1;
       // A door to the hallway, away from the room's corners.
@@ -185,8 +205,7 @@ FloorPlan GenerateFloorPlan(uint64_t seed, const FloorPlanParams& params) {
     }
     // The last room's far wall.
     const Rect& last = plan.rooms.back().bounds;
-    AddWall({last.max.x, last.min.y}, {last.max.x, last.max.y}, {}, door, wall_colour,
-            &plan.walls);
+    AddWall({last.max.x, last.min.y}, {last.max.x, last.max.y}, {}, door, wall_colour, &plan.walls);
   }
   AddWall({0, width}, {length, width}, hallway_north_doors, door, wall_colour, &plan.walls);
   AddWall({0, 0}, {length, 0}, hallway_south_doors, door, wall_colour, &plan.walls);
@@ -214,17 +233,17 @@ FloorPlan GenerateFloorPlan(uint64_t seed, const FloorPlanParams& params) {
             room.bounds.Height() < 2 * (half.y + margin) + 0.6) {
           break;
         }
-        const Vec2 c{Uniform(rng, room.bounds.min.x + half.x + margin,
-                             room.bounds.max.x - half.x - margin),
-                     Uniform(rng, room.bounds.min.y + half.y + margin,
-                             room.bounds.max.y - half.y - margin)};
+        const Vec2 c{
+            Uniform(rng, room.bounds.min.x + half.x + margin, room.bounds.max.x - half.x - margin),
+            Uniform(rng, room.bounds.min.y + half.y + margin, room.bounds.max.y - half.y - margin)};
         bool ok = true;
         for (const Furniture& f : plan.furniture) {
           ok &= std::abs(f.center.x - c.x) > f.half_size.x + half.x + 0.6 ||
                 std::abs(f.center.y - c.y) > f.half_size.y + half.y + 0.6;
         }
         for (const Door& d : plan.doors) {
-          ok &= std::abs(d.center.x - c.x) > half.x + 1.0 || std::abs(d.center.y - c.y) > half.y + 1.0;
+          ok &= std::abs(d.center.x - c.x) > half.x + 1.0 ||
+                std::abs(d.center.y - c.y) > half.y + 1.0;
         }
         // Keep the hallway passable: at most a third of its width taken.
         if (ri == 0) ok &= 2 * half.y < room.bounds.Height() / 3;

@@ -53,8 +53,8 @@ struct FloorPlan {
 };
 
 struct FloorPlanParams {
-  double wall_height = 2.5;   // metres
-  double door_width = 0.9;    // metres
+  double wall_height = 2.5;  // metres
+  double door_width = 0.9;   // metres
   int min_rooms_per_side = 2;
   int max_rooms_per_side = 4;
 };

@@ -23,8 +23,10 @@ bool CrossesInterior(const Rect& r, Vec2 a, Vec2 b) {
       continue;
     }
     const double t = q[i] / p[i];
-    if (p[i] < 0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
+    if (p[i] < 0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
     if (t0 >= t1) return false;
   }
   return t1 - t0 > 1e-9;
@@ -40,8 +42,8 @@ NavGraph::NavGraph(const FloorPlan& plan, const GeodesicParams& params) : plan_(
                           {std::max(w.a.x, w.b.x) + t, std::max(w.a.y, w.b.y) + t}});
   }
   for (const Furniture& f : plan_.furniture) {
-    obstacles_.push_back({f.center - f.half_size - Vec2{grow, grow},
-                          f.center + f.half_size + Vec2{grow, grow}});
+    obstacles_.push_back(
+        {f.center - f.half_size - Vec2{grow, grow}, f.center + f.half_size + Vec2{grow, grow}});
   }
   // Corners that are free and inside the house are the graph's nodes.
   for (const Rect& r : obstacles_) {
@@ -82,10 +84,14 @@ Vec2 NavGraph::PushOut(Vec2 p) const {
       const double left = p.x - r.min.x, right = r.max.x - p.x;
       const double down = p.y - r.min.y, up = r.max.y - p.y;
       const double m = std::min({left, right, down, up});
-      if (m == left) p.x = r.min.x - o;
-      else if (m == right) p.x = r.max.x + o;
-      else if (m == down) p.y = r.min.y - o;
-      else p.y = r.max.y + o;
+      if (m == left)
+        p.x = r.min.x - o;
+      else if (m == right)
+        p.x = r.max.x + o;
+      else if (m == down)
+        p.y = r.min.y - o;
+      else
+        p.y = r.max.y + o;
       moved = true;
     }
     if (!moved) break;
@@ -94,7 +100,9 @@ Vec2 NavGraph::PushOut(Vec2 p) const {
 }
 
 GeodesicField::GeodesicField(const NavGraph& graph, Vec2 goal)
-    : graph_(graph), goal_(goal), to_goal_(graph.nodes_.size(), kUnreachable),
+    : graph_(graph),
+      goal_(goal),
+      to_goal_(graph.nodes_.size(), kUnreachable),
       next_(graph.nodes_.size(), -1) {
   // Dijkstra from the goal: nodes that see the goal start at their straight distance.
   using Item = std::pair<double, int>;

@@ -15,9 +15,9 @@ namespace anyact::sim::nav {
 inline constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 
 struct GeodesicParams {
-  double agent_radius = 0.1;    // metres
+  double agent_radius = 0.1;  // metres
   double wall_half_thickness = 0.05;
-  double margin = 0.05;         // extra clearance, so that the expert's path never scrapes
+  double margin = 0.05;  // extra clearance, so that the expert's path never scrapes
 };
 
 // The obstacles of a plan as grown rectangles, and the visibility graph over their corners.

@@ -40,7 +40,9 @@ inline bool SegmentsCross(Vec2 p, Vec2 q, Vec2 a, Vec2 b) {
 // An axis-aligned rectangle.
 struct Rect {
   Vec2 min, max;
-  bool Contains(Vec2 p) const { return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y; }
+  bool Contains(Vec2 p) const {
+    return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y;
+  }
   Vec2 Center() const { return (min + max) * 0.5; }
   double Width() const { return max.x - min.x; }
   double Height() const { return max.y - min.y; }

@@ -9,7 +9,6 @@
 namespace anyact::sim::nav {
 namespace {
 
-
 void ValidateCommon(const std::vector<Vec2>& positions, const GeodesicFn& geodesic,
                     const MetricsParams& params) {
   if (positions.empty()) {

@@ -56,8 +56,10 @@ World::World(const FloorPlan& plan, const WorldParams& params)
     const double len = Distance(w.a, w.b);
     b2PolygonShape box;
     const bool horizontal = w.a.y == w.b.y;
-    const float hx = static_cast<float>(horizontal ? len / 2 + kWallThickness / 2 : kWallThickness / 2);
-    const float hy = static_cast<float>(horizontal ? kWallThickness / 2 : len / 2 + kWallThickness / 2);
+    const float hx =
+        static_cast<float>(horizontal ? len / 2 + kWallThickness / 2 : kWallThickness / 2);
+    const float hy =
+        static_cast<float>(horizontal ? kWallThickness / 2 : len / 2 + kWallThickness / 2);
     box.SetAsBox(hx, hy, b2Vec2(static_cast<float>(c.x), static_cast<float>(c.y)), 0);
     b2FixtureDef fd;
     fd.shape = &box;
@@ -94,9 +96,8 @@ World::World(const FloorPlan& plan, const WorldParams& params)
 World::~World() = default;
 
 void World::Reset(const Pose& start) {
-  agent_->SetTransform(b2Vec2(static_cast<float>(start.position.x),
-                              static_cast<float>(start.position.y)),
-                       0);
+  agent_->SetTransform(
+      b2Vec2(static_cast<float>(start.position.x), static_cast<float>(start.position.y)), 0);
   agent_->SetLinearVelocity(b2Vec2(0, 0));
   yaw_ = start.yaw;
 }
@@ -104,10 +105,16 @@ void World::Reset(const Pose& start) {
 bool World::Step(Action action) {
   const double turn = params_.turn_angle * std::numbers::pi / 180.0;
   switch (action) {
-    case Action::kStop: return false;
-    case Action::kTurnLeft: yaw_ = std::remainder(yaw_ + turn, 2 * std::numbers::pi); return false;
-    case Action::kTurnRight: yaw_ = std::remainder(yaw_ - turn, 2 * std::numbers::pi); return false;
-    case Action::kMoveForward: break;
+    case Action::kStop:
+      return false;
+    case Action::kTurnLeft:
+      yaw_ = std::remainder(yaw_ + turn, 2 * std::numbers::pi);
+      return false;
+    case Action::kTurnRight:
+      yaw_ = std::remainder(yaw_ - turn, 2 * std::numbers::pi);
+      return false;
+    case Action::kMoveForward:
+      break;
   }
   // Drive the body at the speed that covers the step in the substeps; contacts make it slide.
   const b2Vec2 start = agent_->GetPosition();
@@ -129,8 +136,7 @@ Pose World::pose() const {
   return {{p.x, p.y}, yaw_};
 }
 
-void World::CastRay(Vec2 origin, double yaw, double max_distance,
-                    std::vector<RayHit>* hits) const {
+void World::CastRay(Vec2 origin, double yaw, double max_distance, std::vector<RayHit>* hits) const {
   AllHits cb(*this, origin, max_distance);
   cb.set_wall_colour(plan_.walls.empty() ? Rgb{} : plan_.walls.front().colour);
   const Vec2 end = origin + FromAngle(yaw) * max_distance;

@@ -19,10 +19,10 @@ namespace anyact::sim::nav {
 enum class Action : int { kStop = 0, kMoveForward = 1, kTurnLeft = 2, kTurnRight = 3 };
 
 struct WorldParams {
-  double agent_radius = 0.1;    // metres
-  double forward_step = 0.25;   // metres
-  double turn_angle = 15.0;     // degrees
-  int substeps = 10;            // physics steps per forward move
+  double agent_radius = 0.1;   // metres
+  double forward_step = 0.25;  // metres
+  double turn_angle = 15.0;    // degrees
+  int substeps = 10;           // physics steps per forward move
 };
 
 // What a ray from the agent's eye hit, nearest first.

@@ -20,9 +20,11 @@ double PolylineLength(const std::vector<Vec2>& p) {
 Vec2 FreePoint(const World& world, std::mt19937_64& rng) {
   const FloorPlan& plan = world.plan();
   for (;;) {
-    const Room& r = plan.rooms[std::uniform_int_distribution<size_t>(0, plan.rooms.size() - 1)(rng)];
-    const Vec2 p{std::uniform_real_distribution<double>(r.bounds.min.x + 0.4, r.bounds.max.x - 0.4)(rng),
-                 std::uniform_real_distribution<double>(r.bounds.min.y + 0.4, r.bounds.max.y - 0.4)(rng)};
+    const Room& r =
+        plan.rooms[std::uniform_int_distribution<size_t>(0, plan.rooms.size() - 1)(rng)];
+    const Vec2 p{
+        std::uniform_real_distribution<double>(r.bounds.min.x + 0.4, r.bounds.max.x - 0.4)(rng),
+        std::uniform_real_distribution<double>(r.bounds.min.y + 0.4, r.bounds.max.y - 0.4)(rng)};
     if (world.IsFree(p, 0.1)) return p;
   }
 }

@@ -32,7 +32,8 @@ TEST(FloorPlanTest, SameSeedGivesTheSameHouse) {
     EXPECT_EQ(a.walls[i].b, b.walls[i].b);
   }
   ASSERT_EQ(a.furniture.size(), b.furniture.size());
-  for (size_t i = 0; i < a.furniture.size(); ++i) EXPECT_EQ(a.furniture[i].center, b.furniture[i].center);
+  for (size_t i = 0; i < a.furniture.size(); ++i)
+    EXPECT_EQ(a.furniture[i].center, b.furniture[i].center);
   EXPECT_FALSE(a.rooms[1].bounds.max == c.rooms[1].bounds.max);
 }
 
@@ -55,8 +56,8 @@ TEST(FloorPlanTest, HousesHaveRealRoomsDoorsAndFurniture) {
       EXPECT_LE(std::max(r.bounds.Width(), r.bounds.Height()), 9.5) << r.name;
       EXPECT_TRUE(doored.count(static_cast<int>(i))) << r.name << " has no door to the hallway";
     }
-    for (RoomType t : {RoomType::kKitchen, RoomType::kLivingRoom, RoomType::kBathroom,
-                       RoomType::kBedroom}) {
+    for (RoomType t :
+         {RoomType::kKitchen, RoomType::kLivingRoom, RoomType::kBathroom, RoomType::kBedroom}) {
       EXPECT_TRUE(types.count(t)) << RoomTypeName(t);
     }
     for (const Furniture& f : plan.furniture) {
@@ -123,8 +124,8 @@ TEST(WorldTest, TheAgentNeverPassesThroughAWall) {
       for (const Wall& w : plan.walls) {
         ASSERT_FALSE(SegmentsCross(previous, p, w.a, w.b)) << "seed " << seed << " crossed a wall";
       }
-      ASSERT_TRUE(world.IsFree(p, -0.02)) << "seed " << seed << " overlaps an obstacle at " << p.x
-                                          << ", " << p.y;
+      ASSERT_TRUE(world.IsFree(p, -0.02))
+          << "seed " << seed << " overlaps an obstacle at " << p.x << ", " << p.y;
       previous = p;
     }
   }
