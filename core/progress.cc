@@ -29,8 +29,8 @@ void Progress::Draw(bool final) {
   if (filled < kWidth) bar[filled] = '>';
   std::fprintf(stderr, "\r%s [%s] %3.0f%%  %lld/%lld  %.1f/s  %s %.0fs%s", label_.c_str(),
                bar.c_str(), share * 100, static_cast<long long>(done_),
-               static_cast<long long>(total_), rate, final ? "took" : "eta",
-               final ? seconds : eta, final ? "\n" : "   ");
+               static_cast<long long>(total_), rate, final ? "took" : "eta", final ? seconds : eta,
+               final ? "\n" : "   ");
   std::fflush(stderr);
 }
 

@@ -24,8 +24,9 @@ struct NavEpisodeOptions {
 };
 
 void PrintStats(const std::vector<nav::Split>& splits) {
-  std::printf("\n| split | episodes | paths | expert failed | houses | path m mean (min-max) | "
-              "expert steps mean | forward share | words mean / median | vocabulary |\n");
+  std::printf(
+      "\n| split | episodes | paths | expert failed | houses | path m mean (min-max) | "
+      "expert steps mean | forward share | words mean / median | vocabulary |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const nav::Split& s : splits) {
     std::set<uint64_t> houses;
@@ -48,10 +49,11 @@ void PrintStats(const std::vector<nav::Split>& splits) {
     std::sort(words.begin(), words.end());
     double mean_words = 0;
     for (size_t w : words) mean_words += w;
-    std::printf("| %s | %zu | %d | %d | %zu | %.2f (%.1f-%.1f) | %.1f | %.2f | %.1f / %zu | %zu |\n",
-                s.name.c_str(), s.episodes.size(), s.paths, s.rejected_paths, houses.size(),
-                len / n, lo, hi, steps / n, forward / std::max(steps, 1.0), mean_words / n,
-                words.empty() ? 0 : words[words.size() / 2], vocab.size());
+    std::printf(
+        "| %s | %zu | %d | %d | %zu | %.2f (%.1f-%.1f) | %.1f | %.2f | %.1f / %zu | %zu |\n",
+        s.name.c_str(), s.episodes.size(), s.paths, s.rejected_paths, houses.size(), len / n, lo,
+        hi, steps / n, forward / std::max(steps, 1.0), mean_words / n,
+        words.empty() ? 0 : words[words.size() / 2], vocab.size());
   }
 }
 
@@ -80,7 +82,8 @@ void RegisterDatagen(CLI::App& app) {
   auto* datagen = app.add_subcommand("datagen", "Generate episodes and datasets");
   datagen->require_subcommand(1);
   auto* sub = datagen->add_subcommand(
-      "nav-episodes", "R2R-style navigation episodes (VLN-CE layout) for train, val_seen, val_unseen");
+      "nav-episodes",
+      "R2R-style navigation episodes (VLN-CE layout) for train, val_seen, val_unseen");
   auto o = std::make_shared<NavEpisodeOptions>();
   sub->add_option("--out", o->out, "output folder")->capture_default_str();
   sub->add_option("--scale", o->scale, "share of R2R's split sizes (10,819 / 778 / 1,839)")

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   anyact::tools::RegisterBench(app);
   anyact::tools::RegisterSim(app);
   anyact::tools::RegisterDatagen(app);
+  anyact::tools::RegisterEval(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

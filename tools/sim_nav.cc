@@ -102,7 +102,7 @@ int RunSimNav(const SimNavOptions& o) {
   std::printf(
       "house %llu: %zu rooms, %zu walls, %zu pieces of furniture; %zu actions, %d blocked;"
       " wrote %s\n",
-      static_cast<unsigned long long>(o.seed), plan.rooms.size(), plan.walls.size(),
+      static_cast<unsigned long long>(plan.seed), plan.rooms.size(), plan.walls.size(),
       plan.furniture.size(), actions.size(), blocked, o.render.c_str());
   return 0;
 }

@@ -109,13 +109,15 @@ void WriteSplit(const Split& split, const Vocabulary& vocab, const std::string& 
         {"goals", json::array({{{"position", Point(e.goal)}, {"radius", 3.0}}})},
         {"reference_path", Points(e.reference_path)},
         {"instruction",
-         {{"instruction_text", e.instruction}, {"instruction_tokens", vocab.Encode(e.instruction)}}},
+         {{"instruction_text", e.instruction},
+          {"instruction_tokens", vocab.Encode(e.instruction)}}},
     });
     const GroundTruth& g = split.ground_truth.at(e.episode_id);
     json actions = json::array();
     for (Action a : g.actions) actions.push_back(static_cast<int>(a));
-    gt[std::to_string(e.episode_id)] = {
-        {"actions", actions}, {"locations", Points(g.locations)}, {"forward_steps", g.forward_steps}};
+    gt[std::to_string(e.episode_id)] = {{"actions", actions},
+                                        {"locations", Points(g.locations)},
+                                        {"forward_steps", g.forward_steps}};
   }
   Save((folder / (split.name + ".json")).string(),
        {{"episodes", episodes}, {"instruction_vocab", {{"word_list", vocab.words()}}}});
@@ -146,7 +148,8 @@ Split ReadSplit(const std::string& dir, const std::string& name, Vocabulary* voc
     if (!gt.contains(id)) throw core::RuntimeError(fmt::format("{}: no episode {}", gt_file, id));
     GroundTruth g;
     for (int a : Get<std::vector<int>>(gt[id], "actions", gt_file)) {
-      if (a < 0 || a > 3) throw core::RuntimeError(fmt::format("{}: action {} in {}", gt_file, a, id));
+      if (a < 0 || a > 3)
+        throw core::RuntimeError(fmt::format("{}: action {} in {}", gt_file, a, id));
       g.actions.push_back(static_cast<Action>(a));
     }
     g.locations = ToPoints(gt[id], "locations", gt_file);
@@ -155,8 +158,8 @@ Split ReadSplit(const std::string& dir, const std::string& name, Vocabulary* voc
     split.episodes.push_back(std::move(e));
   }
   if (vocab) {
-    *vocab = Vocabulary(
-        Get<std::vector<std::string>>(Get<json>(root, "instruction_vocab", file), "word_list", file));
+    *vocab = Vocabulary(Get<std::vector<std::string>>(Get<json>(root, "instruction_vocab", file),
+                                                      "word_list", file));
   }
   return split;
 }

@@ -16,15 +16,21 @@ constexpr uint64_t kTrainHouses = 61, kUnseenHouses = 11;
 
 // One house, built once per split.
 struct House {
-  explicit House(uint64_t seed) : plan(GenerateFloorPlan(seed)), world(plan), graph(plan) {}
+  explicit House(uint64_t seed)
+      : plan(GenerateFloorPlan(seed)),
+        world(plan),
+        graph(plan),
+        expert_graph(plan, ExpertGeodesicParams()) {}
   FloorPlan plan;
   World world;
-  NavGraph graph;
+  NavGraph graph;         // for distances and metrics
+  NavGraph expert_graph;  // for the expert's plan
 };
 
 Vec2 FreePoint(const House& h, std::mt19937_64& rng) {
   for (;;) {
-    const Room& r = h.plan.rooms[std::uniform_int_distribution<size_t>(0, h.plan.rooms.size() - 1)(rng)];
+    const Room& r =
+        h.plan.rooms[std::uniform_int_distribution<size_t>(0, h.plan.rooms.size() - 1)(rng)];
     const Vec2 p{std::uniform_real_distribution<double>(r.bounds.min.x, r.bounds.max.x)(rng),
                  std::uniform_real_distribution<double>(r.bounds.min.y, r.bounds.max.y)(rng)};
     // The clearance keeps starts and goals off furniture edges and out of doorways.
@@ -56,17 +62,18 @@ Split GenerateSplit(const SplitSpec& spec, const std::function<void(int, int)>& 
     const size_t hi = std::uniform_int_distribution<size_t>(0, houses.size() - 1)(rng);
     House& house = *houses[hi];
     const Vec2 start = FreePoint(house, rng), goal = FreePoint(house, rng);
-    const double yaw = std::uniform_real_distribution<double>(-std::numbers::pi, std::numbers::pi)(rng);
+    const double yaw =
+        std::uniform_real_distribution<double>(-std::numbers::pi, std::numbers::pi)(rng);
     GeodesicField field(house.graph, goal);
     const double distance = field.DistanceFrom(start);
     if (!(distance >= spec.min_distance && distance <= spec.max_distance)) continue;
     house.world.Reset({start, yaw});
-    const Rollout rollout = RunExpert(&house.world, field);
+    const Rollout rollout = RunExpert(&house.world, GeodesicField(house.expert_graph, goal));
     if (!rollout.stopped || field.DistanceFrom(rollout.positions.back()) >= 3.0) {
       ++split.rejected_paths;
       continue;
     }
-    const std::vector<Vec2> path = field.PathFrom(start);
+    const std::vector<Vec2> path = GeodesicField(house.expert_graph, goal).PathFrom(start);
     const uint64_t trajectory = static_cast<uint64_t>(++split.paths);
     const std::vector<std::string> instructions =
         GenerateInstructions(house.plan, path, yaw, rng(), {kInstructionsPerPath});

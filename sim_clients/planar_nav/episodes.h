@@ -55,7 +55,6 @@ std::vector<SplitSpec> DefaultSplits(double scale = 1.0);
 
 // Samples paths, runs the expert on each, writes three instructions per path. `progress` is
 // called with (paths done, paths wanted).
-Split GenerateSplit(const SplitSpec& spec,
-                    const std::function<void(int, int)>& progress = nullptr);
+Split GenerateSplit(const SplitSpec& spec, const std::function<void(int, int)>& progress = nullptr);
 
 }  // namespace anyact::sim::nav

@@ -1,5 +1,6 @@
 #include "sim_clients/planar_nav/geodesic.h"
 
+#include <numbers>
 #include <queue>
 
 namespace anyact::sim::nav {
@@ -127,37 +128,48 @@ GeodesicField::GeodesicField(const NavGraph& graph, Vec2 goal)
   }
 }
 
-double GeodesicField::DistanceFrom(Vec2 from) const {
-  const Vec2 p = graph_.PushOut(from);
-  const double offset = Distance(from, p);
-  if (graph_.Visible(p, goal_)) return offset + Distance(p, goal_);
-  double best = kUnreachable;
-  for (size_t i = 0; i < graph_.nodes_.size(); ++i) {
-    const double via = Distance(p, graph_.nodes_[i]) + to_goal_[i];
-    if (via < best && graph_.Visible(p, graph_.nodes_[i])) best = via;
-  }
-  return offset + best;
-}
-
-std::vector<Vec2> GeodesicField::PathFrom(Vec2 from) const {
-  const Vec2 p = graph_.PushOut(from);
-  std::vector<Vec2> path{from};
-  if (!(p == from)) path.push_back(p);
+GeodesicField::Entry GeodesicField::EntryFrom(Vec2 p) const {
+  Entry e;
   if (graph_.Visible(p, goal_)) {
-    path.push_back(goal_);
-    return path;
+    e.cost = Distance(p, goal_);
+    return e;
   }
-  int first = -1;
-  double best = kUnreachable;
   for (size_t i = 0; i < graph_.nodes_.size(); ++i) {
     const double via = Distance(p, graph_.nodes_[i]) + to_goal_[i];
-    if (via < best && graph_.Visible(p, graph_.nodes_[i])) {
-      best = via;
-      first = static_cast<int>(i);
+    if (via < e.cost && graph_.Visible(p, graph_.nodes_[i])) {
+      e.cost = via;
+      e.node = static_cast<int>(i);
     }
   }
-  if (first < 0) return {};
-  for (int i = first; i >= 0; i = next_[i]) path.push_back(graph_.nodes_[i]);
+  return e;
+}
+
+GeodesicField::Entry GeodesicField::Enter(Vec2 from) const {
+  Entry e = EntryFrom(graph_.PushOut(from));
+  e.point = graph_.PushOut(from);
+  e.cost += Distance(from, e.point);
+  // Wedged where grown obstacles meet: step to the nearest nearby point that sees the graph.
+  for (double r = 0.05; e.cost == kUnreachable && r <= 1.0; r += 0.05) {
+    for (int k = 0; k < 16; ++k) {
+      const Vec2 c = from + FromAngle(k * std::numbers::pi / 8) * r;
+      if (graph_.plan().RoomAt(c) < 0 || !(graph_.PushOut(c) == c)) continue;
+      Entry candidate = EntryFrom(c);
+      candidate.point = c;
+      candidate.cost += r;
+      if (candidate.cost < e.cost) e = candidate;
+    }
+  }
+  return e;
+}
+
+double GeodesicField::DistanceFrom(Vec2 from) const { return Enter(from).cost; }
+
+std::vector<Vec2> GeodesicField::PathFrom(Vec2 from) const {
+  const Entry e = Enter(from);
+  if (e.cost == kUnreachable) return {};
+  std::vector<Vec2> path{from};
+  if (!(e.point == from)) path.push_back(e.point);
+  for (int i = e.node; i >= 0; i = next_[i]) path.push_back(graph_.nodes_[i]);
   path.push_back(goal_);
   return path;
 }

@@ -14,11 +14,19 @@ namespace anyact::sim::nav {
 
 inline constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 
+// Metrics use margin 0 (the agent's disc exactly, as habitat's navmesh); the expert plans with
+// ExpertGeodesicParams() so that its path keeps clear of corners.
 struct GeodesicParams {
   double agent_radius = 0.1;  // metres
   double wall_half_thickness = 0.05;
-  double margin = 0.05;  // extra clearance, so that the expert's path never scrapes
+  double margin = 0.0;  // extra clearance beyond the agent's radius
 };
+
+inline GeodesicParams ExpertGeodesicParams() {
+  GeodesicParams p;
+  p.margin = 0.05;
+  return p;
+}
 
 // The obstacles of a plan as grown rectangles, and the visibility graph over their corners.
 class NavGraph {
@@ -52,6 +60,15 @@ class GeodesicField {
   Vec2 goal() const { return goal_; }
 
  private:
+  // Where a path from a point joins the graph: the point itself, or the nearest one outside the
+  // grown obstacles; node -1 means straight to the goal.
+  struct Entry {
+    Vec2 point;
+    int node = -1;
+    double cost = kUnreachable;
+  };
+  Entry EntryFrom(Vec2 p) const;
+  Entry Enter(Vec2 from) const;
   const NavGraph& graph_;
   Vec2 goal_;
   std::vector<double> to_goal_;  // per node

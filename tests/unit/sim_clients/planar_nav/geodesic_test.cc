@@ -66,13 +66,13 @@ TEST(ExpertTest, ReachesEveryGoalOnANearlyShortestPath) {
   for (uint64_t seed = 1; seed <= 10; ++seed) {
     const FloorPlan plan = GenerateFloorPlan(seed);
     World world(plan);
-    NavGraph graph(plan);
+    NavGraph graph(plan), expert_graph(plan, ExpertGeodesicParams());
     std::mt19937_64 rng(seed * 7);
     for (int k = 0; k < 10; ++k) {
       const Vec2 start = FreePoint(world, rng), goal = FreePoint(world, rng);
-      GeodesicField field(graph, goal);
+      GeodesicField field(graph, goal);  // the agent's disc exactly, for the metrics
       world.Reset({start, std::uniform_real_distribution<double>(-3.14, 3.14)(rng)});
-      const Rollout r = RunExpert(&world, field);
+      const Rollout r = RunExpert(&world, GeodesicField(expert_graph, goal));
       EpisodeInput in;
       in.positions = r.positions;
       in.stop_called = r.stopped;

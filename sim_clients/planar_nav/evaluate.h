@@ -1,0 +1,45 @@
+#pragma once
+// Runs an agent on R2R-style episodes and scores it with the VLN-CE metrics, in two protocols:
+// VLN-CE's (the episode ends at STOP or after 500 steps) and UniVLA's (it also ends as soon as
+// the agent is within the success radius: oracle success), reported separately.
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "sim_clients/planar_nav/episodes.h"
+#include "sim_clients/planar_nav/geodesic.h"
+#include "sim_clients/planar_nav/metrics.h"
+
+namespace anyact::sim::nav {
+
+// An agent: the next action from the pose and the step index (blind baselines ignore the pose).
+using Agent = std::function<Action(const Pose& pose, int step)>;
+
+// VLN-CE's RandomAgent: STOP 0.02, FORWARD 0.68, LEFT 0.15, RIGHT 0.15 (seeded).
+Agent RandomAgent(uint64_t seed);
+// Forward-only: 37 forward steps (R2R's mean oracle path of 9.27 m), then STOP.
+Agent ForwardOnlyAgent();
+
+struct EvalParams {
+  int max_steps = 500;
+  bool stop_at_oracle_success = false;  // UniVLA's protocol
+  MetricsParams metrics;
+};
+
+// Houses are built once and shared by the episodes that use them.
+class Evaluator {
+ public:
+  explicit Evaluator(const EvalParams& params = {}) : params_(params) {}
+  // Scores `agent` on one episode; nullptr runs the shortest-path expert.
+  EpisodeMetrics Run(const Episode& episode, const GroundTruth& gt, const Agent* agent);
+
+ private:
+  struct House;
+  House& HouseOf(uint64_t seed);
+  EvalParams params_;
+  std::map<uint64_t, std::shared_ptr<House>> houses_;
+};
+
+}  // namespace anyact::sim::nav

@@ -1,0 +1,80 @@
+// anyact eval nav: scores agents on R2R-style episodes with the VLN-CE metrics, in VLN-CE's
+// protocol and in UniVLA's (episodes also end at oracle success), as one table.
+
+#include <cstdio>
+#include <memory>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "sim_clients/planar_nav/episode_io.h"
+#include "sim_clients/planar_nav/evaluate.h"
+#include "tools/verbs.h"
+
+namespace anyact::tools {
+namespace {
+
+namespace nav = anyact::sim::nav;
+
+struct EvalNavOptions {
+  std::string episodes = "data/r2r";
+  std::string split = "val_unseen";
+  std::vector<std::string> agents = {"expert", "random", "forward"};
+  int limit = 0;
+  uint64_t seed = 1;
+};
+
+int Run(const EvalNavOptions& o) {
+  const nav::Split split = nav::ReadSplit(o.episodes, o.split);
+  const size_t n = o.limit > 0 ? std::min<size_t>(o.limit, split.episodes.size())
+                               : split.episodes.size();
+  std::printf("| agent | protocol | episodes | NE | SR | OSR | TL | SPL | nDTW | SDTW |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const std::string& name : o.agents) {
+    for (bool oracle_stop : {false, true}) {
+      nav::Agent agent;
+      if (name == "random") agent = nav::RandomAgent(o.seed);
+      else if (name == "forward") agent = nav::ForwardOnlyAgent();
+      else if (name != "expert") {
+        throw core::ConfigError("eval nav", "--agents", name, "expected expert, random, forward");
+      }
+      nav::EvalParams params;
+      params.stop_at_oracle_success = oracle_stop;
+      nav::Evaluator evaluator(params);
+      nav::MetricsSummary summary;
+      {
+        core::Progress progress(name + (oracle_stop ? " (oracle stop)" : ""), n);
+        for (size_t i = 0; i < n; ++i) {
+          const nav::Episode& e = split.episodes[i];
+          summary.Add(evaluator.Run(e, split.ground_truth.at(e.episode_id),
+                                    name == "expert" ? nullptr : &agent));
+          progress.Update(static_cast<int64_t>(i + 1));
+        }
+      }
+      const nav::MetricsMeans m = summary.Means();
+      std::printf("| %s | %s | %zu | %.2f | %.3f | %.3f | %.2f | %.3f | %.3f | %.3f |\n",
+                  name.c_str(), oracle_stop ? "UniVLA (ends at oracle success)" : "VLN-CE",
+                  m.count, m.navigation_error, m.success, m.oracle_success, m.trajectory_length,
+                  m.spl, m.ndtw, m.sdtw);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+void RegisterEval(CLI::App& app) {
+  auto* eval = app.add_subcommand("eval", "Evaluate agents and report tables");
+  eval->require_subcommand(1);
+  auto* sub = eval->add_subcommand("nav", "VLN-CE metrics of agents on navigation episodes");
+  auto o = std::make_shared<EvalNavOptions>();
+  sub->add_option("--episodes", o->episodes, "folder from `anyact datagen nav-episodes`")
+      ->capture_default_str();
+  sub->add_option("--split", o->split, "train, val_seen or val_unseen")->capture_default_str();
+  sub->add_option("--agents", o->agents, "expert, random, forward")->capture_default_str();
+  sub->add_option("--limit", o->limit, "only the first N episodes (0: all)");
+  sub->add_option("--seed", o->seed, "seed of the random agent")->capture_default_str();
+  SetAction(sub, [o] { return Run(*o); });
+}
+
+}  // namespace anyact::tools
