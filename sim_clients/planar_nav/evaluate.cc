@@ -8,7 +8,9 @@ namespace anyact::sim::nav {
 
 struct Evaluator::House {
   explicit House(uint64_t seed)
-      : plan(GenerateFloorPlan(seed)), world(plan), graph(plan),
+      : plan(GenerateFloorPlan(seed)),
+        world(plan),
+        graph(plan),
         expert_graph(plan, ExpertGeodesicParams()) {}
   FloorPlan plan;
   World world;
