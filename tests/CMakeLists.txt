@@ -51,3 +51,10 @@ anyact_test(planar_nav_unit_test
           unit/sim_clients/planar_nav/episodes_test.cc unit/sim_clients/planar_nav/instructions_test.cc
   LIBS anyact_planar_nav
   LABELS unit)
+
+# Benchmarks: programs that print tables, not tests.
+find_package(benchmark REQUIRED)
+add_executable(planar_nav_bench bench/planar_nav_bench.cc)
+target_link_libraries(planar_nav_bench PRIVATE anyact_planar_nav benchmark::benchmark)
+set_target_properties(planar_nav_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+anyact_warnings(planar_nav_bench)
