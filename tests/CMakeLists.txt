@@ -58,3 +58,15 @@ add_executable(planar_nav_bench bench/planar_nav_bench.cc)
 target_link_libraries(planar_nav_bench PRIVATE anyact_planar_nav benchmark::benchmark)
 set_target_properties(planar_nav_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 anyact_warnings(planar_nav_bench)
+
+anyact_test(dataset_unit_test
+  SOURCES unit/learning/datasets/hdf5_dataset_test.cc
+  LIBS anyact_datasets
+  LABELS unit)
+
+anyact_test(tools_datagen_nav_test
+  SOURCES integration/tools/datagen_nav_test.cc
+  LIBS anyact_planar_nav anyact_datasets
+  LABELS integration TIMEOUT 300)
+target_compile_definitions(tools_datagen_nav_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
+add_dependencies(tools_datagen_nav_test anyact)

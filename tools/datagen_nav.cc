@@ -89,6 +89,7 @@ void RegisterDatagen(CLI::App& app) {
   sub->add_option("--scale", o->scale, "share of R2R's split sizes (10,819 / 778 / 1,839)")
       ->capture_default_str();
   SetAction(sub, [o] { return Run(*o); });
+  RegisterDatagenNav(datagen);
 }
 
 }  // namespace anyact::tools

@@ -25,15 +25,17 @@ struct EvalNavOptions {
 
 int Run(const EvalNavOptions& o) {
   const nav::Split split = nav::ReadSplit(o.episodes, o.split);
-  const size_t n = o.limit > 0 ? std::min<size_t>(o.limit, split.episodes.size())
-                               : split.episodes.size();
+  const size_t n =
+      o.limit > 0 ? std::min<size_t>(o.limit, split.episodes.size()) : split.episodes.size();
   std::printf("| agent | protocol | episodes | NE | SR | OSR | TL | SPL | nDTW | SDTW |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& name : o.agents) {
     for (bool oracle_stop : {false, true}) {
       nav::Agent agent;
-      if (name == "random") agent = nav::RandomAgent(o.seed);
-      else if (name == "forward") agent = nav::ForwardOnlyAgent();
+      if (name == "random")
+        agent = nav::RandomAgent(o.seed);
+      else if (name == "forward")
+        agent = nav::ForwardOnlyAgent();
       else if (name != "expert") {
         throw core::ConfigError("eval nav", "--agents", name, "expected expert, random, forward");
       }
@@ -52,9 +54,9 @@ int Run(const EvalNavOptions& o) {
       }
       const nav::MetricsMeans m = summary.Means();
       std::printf("| %s | %s | %zu | %.2f | %.3f | %.3f | %.2f | %.3f | %.3f | %.3f |\n",
-                  name.c_str(), oracle_stop ? "UniVLA (ends at oracle success)" : "VLN-CE",
-                  m.count, m.navigation_error, m.success, m.oracle_success, m.trajectory_length,
-                  m.spl, m.ndtw, m.sdtw);
+                  name.c_str(), oracle_stop ? "UniVLA (ends at oracle success)" : "VLN-CE", m.count,
+                  m.navigation_error, m.success, m.oracle_success, m.trajectory_length, m.spl,
+                  m.ndtw, m.sdtw);
       std::fflush(stdout);
     }
   }

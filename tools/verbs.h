@@ -12,6 +12,7 @@ void RegisterEcho(CLI::App& app);
 void RegisterBench(CLI::App& app);
 void RegisterSim(CLI::App& app);
 void RegisterDatagen(CLI::App& app);
+void RegisterDatagenNav(CLI::App* datagen);
 void RegisterEval(CLI::App& app);
 
 // Records the action of a parsed subcommand.

@@ -5,23 +5,25 @@
 //   S: scalar   STR: bounded string   E: enum carried as an octet
 //   SEQ: sequence of the same element type   TOK: the 4 latent tokens (octet[4])
 
-#define ANYACT_FIELDS_Observation(S, STR, E, SEQ, TOK)                                           \
-  S(embodiment_id)                                                                               \
-  S(episode_id)                                                                                  \
-  S(step)                                                                                        \
-  S(request_id)                                                                                  \
-  S(stamp_ns)                                                                                    \
-  STR(instruction) S(image_width) S(image_height) S(image_channels) E(image_encoding) SEQ(image) \
-      SEQ(proprio) S(has_history) TOK(history_tokens)
+#define ANYACT_FIELDS_Observation(S, STR, E, SEQ, TOK)                                       \
+  S(embodiment_id)                                                                           \
+  S(episode_id)                                                                              \
+  S(step)                                                                                    \
+  S(request_id)                                                                              \
+  S(stamp_ns)                                                                                \
+  STR(instruction)                                                                           \
+  S(image_width)                                                                             \
+  S(image_height) S(image_channels) E(image_encoding) SEQ(image) SEQ(proprio) S(has_history) \
+      TOK(history_tokens)
 
-#define ANYACT_FIELDS_LatentAction(S, STR, E, SEQ, TOK)                                     \
-  S(embodiment_id)                                                                          \
-  S(episode_id)                                                                             \
-  S(step)                                                                                   \
-  S(request_id)                                                                             \
-  TOK(tokens)                                                                               \
-  S(embed_dim) S(num_visual) E(precision) STR(model_version) S(server_stamp_ns) S(queue_us) \
-      S(model_us)
+#define ANYACT_FIELDS_LatentAction(S, STR, E, SEQ, TOK) \
+  S(embodiment_id)                                      \
+  S(episode_id)                                         \
+  S(step)                                               \
+  S(request_id)                                         \
+  TOK(tokens)                                           \
+  S(embed_dim)                                          \
+  S(num_visual) E(precision) STR(model_version) S(server_stamp_ns) S(queue_us) S(model_us)
 
 #define ANYACT_FIELDS_EmbodimentInfo(S, STR, E, SEQ, TOK) \
   S(embodiment_id)                                        \
@@ -31,14 +33,13 @@
   S(chunk_size)                                           \
   S(control_rate_hz) STR(camera) S(image_width) S(image_height) STR(decoder_version) S(stamp_ns)
 
-#define ANYACT_FIELDS_ServerStatus(S, STR, E, SEQ, TOK)                                  \
-  S(server_id)                                                                           \
-  STR(model_version)                                                                     \
-  E(state)                                                                               \
-  S(queue_depth)                                                                         \
-  S(requests_served)                                                                     \
-  S(requests_rejected) S(batches) S(mean_batch_size) S(latency_p50_ms) S(latency_p99_ms) \
-      S(stamp_ns)
+#define ANYACT_FIELDS_ServerStatus(S, STR, E, SEQ, TOK) \
+  S(server_id)                                          \
+  STR(model_version)                                    \
+  E(state)                                              \
+  S(queue_depth)                                        \
+  S(requests_served)                                    \
+  S(requests_rejected) S(batches) S(mean_batch_size) S(latency_p50_ms) S(latency_p99_ms) S(stamp_ns)
 
 #define ANYACT_FIELDS_EpisodeEvent(S, STR, E, SEQ, TOK) \
   S(embodiment_id)                                      \

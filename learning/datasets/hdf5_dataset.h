@@ -1,0 +1,89 @@
+#pragma once
+// Demonstration datasets in HDF5 with the robomimic/LIBERO layout, shared by every simulator:
+//   data                  attrs: total (steps over all demos) and the file-level attributes
+//   data/demo_<n>         attrs: num_samples, instruction, embodiment, embodiment_id,
+//                                control_rate_hz, success, camera, and the demo's attributes
+//   data/demo_<n>/actions            T x A float32
+//   data/demo_<n>/obs/proprio        T x P float32 (only when P > 0)
+//   data/demo_<n>/obs/<camera>_rgb   T x H x W x 3 uint8, one gzip'd chunk per frame (H*W > 0)
+// Strings are variable-length UTF-8 so h5py reads them back as str. Debian's HDF5 is the serial,
+// non-thread-safe build: use all readers and writers from one thread at a time.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace anyact::learning {
+
+// One demonstration: T steps of frames, proprioception and actions, with its metadata.
+struct Demo {
+  std::string instruction;
+  std::string embodiment;  // e.g. "planar_nav"
+  uint32_t embodiment_id = 0;
+  float control_rate_hz = 0;
+  bool success = false;
+  std::string camera = "agentview";  // frames go to obs/<camera>_rgb
+  int num_steps = 0;                 // T
+  int height = 0, width = 0;         // frame size; frames may be empty (0x0) for action-only data
+  std::vector<uint8_t> frames;       // T x H x W x 3, row-major
+  int proprio_dim = 0;
+  std::vector<float> proprio;  // T x proprio_dim
+  int action_dim = 0;
+  std::vector<float> actions;                     // T x action_dim
+  std::map<std::string, std::string> attributes;  // extra metadata (episode id, house, ...)
+};
+
+class DatasetWriter {
+ public:
+  // Creates (truncating) a file; file-level attributes (env name, generator, seed, ...).
+  // Throws std::invalid_argument for a reserved or empty key, core::RuntimeError naming the path.
+  static DatasetWriter Create(const std::string& path,
+                              const std::map<std::string, std::string>& attributes = {});
+  // Opens an existing file to append more demos (resumable generation); keeps what is there.
+  // New demos are numbered after the highest existing demo_<n>.
+  static DatasetWriter Append(const std::string& path);
+
+  DatasetWriter(DatasetWriter&& other) noexcept;
+  DatasetWriter& operator=(DatasetWriter&& other) noexcept;
+  DatasetWriter(const DatasetWriter&) = delete;
+  DatasetWriter& operator=(const DatasetWriter&) = delete;
+  ~DatasetWriter();  // closes; a failure there is logged, call Close() to see it thrown
+
+  // Validates (sizes consistent with num_steps and dims; throws std::invalid_argument naming the
+  // field) and writes data/demo_<n>, then flushes so a crash later keeps the demos written so far.
+  void Write(const Demo& demo);
+  int size() const;  // demos in the file
+  void Close();      // also done by the destructor; flushes. Write after Close throws logic_error.
+
+ private:
+  struct State;
+  explicit DatasetWriter(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
+class DatasetReader {
+ public:
+  // Throws core::RuntimeError naming the path: missing file, not HDF5, truncated, no "data" group.
+  static DatasetReader Open(const std::string& path);
+
+  DatasetReader(DatasetReader&& other) noexcept;
+  DatasetReader& operator=(DatasetReader&& other) noexcept;
+  DatasetReader(const DatasetReader&) = delete;
+  DatasetReader& operator=(const DatasetReader&) = delete;
+  ~DatasetReader();
+
+  int size() const;
+  // Demos in numeric order (demo_2 before demo_10). Throws std::out_of_range for a bad index and
+  // core::RuntimeError naming the demo and the dataset/attribute that is missing or malformed.
+  Demo Read(int index) const;
+  std::map<std::string, std::string> attributes() const;  // file-level
+
+ private:
+  struct State;
+  explicit DatasetReader(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace anyact::learning

@@ -1,0 +1,53 @@
+// `anyact datagen nav-episodes` then `anyact datagen nav`, as a user runs them, and the dataset
+// read back: the frames and actions of each demo are its episode's expert rollout.
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "core/subprocess.h"
+#include "learning/datasets/hdf5_dataset.h"
+#include "sim_clients/planar_nav/episode_io.h"
+
+namespace anyact::tools {
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(DatagenNavTest, WritesExpertRolloutsAsDemosAndResumes) {
+  const std::string dir = ::testing::TempDir() + "anyact_datagen_nav";
+  std::filesystem::remove_all(dir);
+  auto episodes = core::Subprocess::Start(
+      {ANYACT_BIN, "datagen", "nav-episodes", "--out", dir + "/r2r", "--scale", "0.004"},
+      dir + ".episodes.txt");
+  ASSERT_EQ(episodes.Wait(120s), 0);
+  const std::string file = dir + "/val_unseen.h5";
+  for (const char* limit : {"2", "4"}) {  // the second run resumes after the first two demos
+    auto datagen = core::Subprocess::Start({ANYACT_BIN, "datagen", "nav", "--episodes",
+                                            dir + "/r2r", "--split", "val_unseen", "--limit",
+                                            limit, "--size", "32", "--out", file},
+                                           dir + ".datagen.txt");
+    ASSERT_EQ(datagen.Wait(120s), 0);
+  }
+  const sim::nav::Split split = sim::nav::ReadSplit(dir + "/r2r", "val_unseen");
+  const learning::DatasetReader reader = learning::DatasetReader::Open(file);
+  ASSERT_EQ(reader.size(), 4);
+  for (int i = 0; i < 4; ++i) {
+    const learning::Demo d = reader.Read(i);
+    const sim::nav::Episode& e = split.episodes[i];
+    const sim::nav::GroundTruth& gt = split.ground_truth.at(e.episode_id);
+    EXPECT_EQ(d.instruction, e.instruction);
+    EXPECT_EQ(d.embodiment, "planar_nav");
+    EXPECT_EQ(d.num_steps, static_cast<int>(gt.actions.size()));
+    EXPECT_EQ(d.frames.size(), gt.actions.size() * 32 * 32 * 3);
+    ASSERT_EQ(d.actions.size(), gt.actions.size());
+    for (size_t t = 0; t < gt.actions.size(); ++t) {
+      EXPECT_EQ(d.actions[t], static_cast<float>(gt.actions[t]));
+    }
+    EXPECT_TRUE(d.success);
+    EXPECT_EQ(d.attributes.at("episode_id"), std::to_string(e.episode_id));
+  }
+}
+
+}  // namespace
+}  // namespace anyact::tools
