@@ -6,6 +6,7 @@
 
 #include "sim_clients/planar_nav/expert.h"
 #include "sim_clients/planar_nav/geodesic.h"
+#include "sim_clients/planar_nav/house.h"
 #include "sim_clients/planar_nav/instructions.h"
 
 namespace anyact::sim::nav {
@@ -13,19 +14,6 @@ namespace {
 
 constexpr int kInstructionsPerPath = 3;
 constexpr uint64_t kTrainHouses = 61, kUnseenHouses = 11;
-
-// One house, built once per split.
-struct House {
-  explicit House(uint64_t seed)
-      : plan(GenerateFloorPlan(seed)),
-        world(plan),
-        graph(plan),
-        expert_graph(plan, ExpertGeodesicParams()) {}
-  FloorPlan plan;
-  World world;
-  NavGraph graph;         // for distances and metrics
-  NavGraph expert_graph;  // for the expert's plan
-};
 
 Vec2 FreePoint(const House& h, std::mt19937_64& rng) {
   for (;;) {

@@ -6,18 +6,6 @@
 
 namespace anyact::sim::nav {
 
-struct Evaluator::House {
-  explicit House(uint64_t seed)
-      : plan(GenerateFloorPlan(seed)),
-        world(plan),
-        graph(plan),
-        expert_graph(plan, ExpertGeodesicParams()) {}
-  FloorPlan plan;
-  World world;
-  NavGraph graph;         // for distances and metrics
-  NavGraph expert_graph;  // for the expert's plan
-};
-
 Agent RandomAgent(uint64_t seed) {
   auto rng = std::make_shared<std::mt19937_64>(seed);
   return [rng](const Pose&, int) {
@@ -30,7 +18,7 @@ Agent ForwardOnlyAgent() {
   return [](const Pose&, int step) { return step < 37 ? Action::kMoveForward : Action::kStop; };
 }
 
-Evaluator::House& Evaluator::HouseOf(uint64_t seed) {
+House& Evaluator::HouseOf(uint64_t seed) {
   auto& h = houses_[seed];
   if (!h) h = std::make_shared<House>(seed);
   return *h;

@@ -10,6 +10,7 @@
 
 #include "sim_clients/planar_nav/episodes.h"
 #include "sim_clients/planar_nav/geodesic.h"
+#include "sim_clients/planar_nav/house.h"
 #include "sim_clients/planar_nav/metrics.h"
 
 namespace anyact::sim::nav {
@@ -36,7 +37,6 @@ class Evaluator {
   EpisodeMetrics Run(const Episode& episode, const GroundTruth& gt, const Agent* agent);
 
  private:
-  struct House;
   House& HouseOf(uint64_t seed);
   EvalParams params_;
   std::map<uint64_t, std::shared_ptr<House>> houses_;
