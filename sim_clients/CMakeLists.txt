@@ -1,1 +1,2 @@
 add_subdirectory(planar_nav)
+add_subdirectory(mujoco_arm)

@@ -70,3 +70,8 @@ anyact_test(tools_datagen_nav_test
   LABELS integration TIMEOUT 300)
 target_compile_definitions(tools_datagen_nav_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
 add_dependencies(tools_datagen_nav_test anyact)
+
+anyact_test(mujoco_arm_unit_test
+  SOURCES unit/sim_clients/mujoco_arm/ik_controller_test.cc
+  LIBS anyact_mujoco_arm
+  LABELS unit)

@@ -55,20 +55,23 @@ learning::Demo Record(const nav::Episode& e, const nav::GroundTruth& gt, nav::Wo
 }
 
 int Run(const DatagenNavOptions& o) {
-  if (o.out.empty()) throw core::ConfigError("datagen nav", "--out", "", "an output file is needed");
+  if (o.out.empty())
+    throw core::ConfigError("datagen nav", "--out", "", "an output file is needed");
   if (o.size < 16 || o.size > 512) {
     throw core::ConfigError("datagen nav", "--size", std::to_string(o.size), "must be in 16..512");
   }
   const nav::Split split = nav::ReadSplit(o.episodes, o.split);
-  const size_t n = o.limit > 0 ? std::min<size_t>(o.limit, split.episodes.size())
-                               : split.episodes.size();
+  const size_t n =
+      o.limit > 0 ? std::min<size_t>(o.limit, split.episodes.size()) : split.episodes.size();
   auto writer = std::filesystem::exists(o.out)
                     ? learning::DatasetWriter::Append(o.out)
-                    : learning::DatasetWriter::Create(
-                          o.out, {{"env", "planar_nav"}, {"split", o.split},
-                                  {"episodes", o.episodes}, {"generator", "anyact datagen nav"}});
+                    : learning::DatasetWriter::Create(o.out, {{"env", "planar_nav"},
+                                                              {"split", o.split},
+                                                              {"episodes", o.episodes},
+                                                              {"generator", "anyact datagen nav"}});
   const size_t first = static_cast<size_t>(writer.size());
-  if (first > 0) std::fprintf(stderr, "datagen nav: %s holds %zu demos; resuming\n", o.out.c_str(), first);
+  if (first > 0)
+    std::fprintf(stderr, "datagen nav: %s holds %zu demos; resuming\n", o.out.c_str(), first);
   nav::CameraParams cp;
   cp.width = cp.height = o.size;
   const nav::Camera camera(cp);
@@ -86,7 +89,8 @@ int Run(const DatagenNavOptions& o) {
     progress.Update(static_cast<int64_t>(i + 1 - first));
   }
   writer.Close();
-  std::printf("wrote %zu demos of %s to %s\n", n - std::min(first, n), o.split.c_str(), o.out.c_str());
+  std::printf("wrote %zu demos of %s to %s\n", n - std::min(first, n), o.split.c_str(),
+              o.out.c_str());
   return 0;
 }
 

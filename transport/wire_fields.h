@@ -5,16 +5,16 @@
 //   S: scalar   STR: bounded string   E: enum carried as an octet
 //   SEQ: sequence of the same element type   TOK: the 4 latent tokens (octet[4])
 
-#define ANYACT_FIELDS_Observation(S, STR, E, SEQ, TOK)                                       \
-  S(embodiment_id)                                                                           \
-  S(episode_id)                                                                              \
-  S(step)                                                                                    \
-  S(request_id)                                                                              \
-  S(stamp_ns)                                                                                \
-  STR(instruction)                                                                           \
-  S(image_width)                                                                             \
-  S(image_height) S(image_channels) E(image_encoding) SEQ(image) SEQ(proprio) S(has_history) \
-      TOK(history_tokens)
+#define ANYACT_FIELDS_Observation(S, STR, E, SEQ, TOK) \
+  S(embodiment_id)                                     \
+  S(episode_id)                                        \
+  S(step)                                              \
+  S(request_id)                                        \
+  S(stamp_ns)                                          \
+  STR(instruction)                                     \
+  S(image_width)                                       \
+  S(image_height)                                      \
+  S(image_channels) E(image_encoding) SEQ(image) SEQ(proprio) S(has_history) TOK(history_tokens)
 
 #define ANYACT_FIELDS_LatentAction(S, STR, E, SEQ, TOK) \
   S(embodiment_id)                                      \

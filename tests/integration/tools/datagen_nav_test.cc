@@ -23,10 +23,10 @@ TEST(DatagenNavTest, WritesExpertRolloutsAsDemosAndResumes) {
   ASSERT_EQ(episodes.Wait(120s), 0);
   const std::string file = dir + "/val_unseen.h5";
   for (const char* limit : {"2", "4"}) {  // the second run resumes after the first two demos
-    auto datagen = core::Subprocess::Start({ANYACT_BIN, "datagen", "nav", "--episodes",
-                                            dir + "/r2r", "--split", "val_unseen", "--limit",
-                                            limit, "--size", "32", "--out", file},
-                                           dir + ".datagen.txt");
+    auto datagen = core::Subprocess::Start(
+        {ANYACT_BIN, "datagen", "nav", "--episodes", dir + "/r2r", "--split", "val_unseen",
+         "--limit", limit, "--size", "32", "--out", file},
+        dir + ".datagen.txt");
     ASSERT_EQ(datagen.Wait(120s), 0);
   }
   const sim::nav::Split split = sim::nav::ReadSplit(dir + "/r2r", "val_unseen");
