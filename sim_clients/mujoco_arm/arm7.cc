@@ -8,7 +8,7 @@ std::string Arm7Xml(const std::string& objects) {
 <mujoco model="arm7">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="0.002" integrator="implicit"/>
-  <visual><global offwidth="224" offheight="224"/><quality shadowsize="0"/></visual>
+  <visual><global offwidth="224" offheight="224"/><quality shadowsize="1024" offsamples="0"/></visual>
   <default>
     <joint damping="20" armature="0.1"/>
     <geom contype="1" conaffinity="1" friction="1 0.005 0.0001"/>
@@ -20,7 +20,7 @@ std::string Arm7Xml(const std::string& objects) {
     <light pos="0 0 2" dir="0 0 -1" directional="true"/>
     <geom name="floor" type="plane" size="2 2 0.1" pos="0 0 -0.8" rgba="0.4 0.4 0.4 1"/>
     <geom name="table" type="box" size="0.5 0.6 0.4" pos="0 0 -0.4" rgba="0.6 0.45 0.3 1"/>
-    <camera name="agentview" pos="0.9 0 0.55" xyaxes="0 1 0 -0.5 0 0.866" fovy="50"/>
+    <camera name="agentview" pos="0.85 0 0.8" xyaxes="0 1 0 -0.62 0 0.78" fovy="55"/>
     <body name="base" pos="-0.55 0 0">
       <geom type="cylinder" size="0.07 0.05" pos="0 0 0.05" rgba="0.3 0.3 0.3 1"/>
       <body name="l1" pos="0 0 0.1">
@@ -61,7 +61,8 @@ std::string Arm7Xml(const std::string& objects) {
         </body>
       </body>
     </body>
-)" + objects + R"(
+)" + objects +
+         R"(
   </worldbody>
   <contact><exclude body1="l7" body2="finger_left"/><exclude body1="l7" body2="finger_right"/></contact>
   <actuator>

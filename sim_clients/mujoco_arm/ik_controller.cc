@@ -61,7 +61,8 @@ void IkController::Solve(const mjData* data, const Pose3& target, mjData* ctrl_o
       }
     }
     const double l2 = params_.damping * params_.damping;
-    const Eigen::Matrix<double, 6, 6> A = J * J.transpose() + l2 * Eigen::Matrix<double, 6, 6>::Identity();
+    const Eigen::Matrix<double, 6, 6> A =
+        J * J.transpose() + l2 * Eigen::Matrix<double, 6, 6>::Identity();
     Eigen::VectorXd dq = J.transpose() * A.ldlt().solve(err);
     q += dq;
     for (int i = 0; i < n; ++i) scratch_->qpos[qpos_index_[i]] = q[i];

@@ -12,22 +12,22 @@
 namespace anyact::sim::arm {
 
 struct Pose3 {
-  std::array<double, 3> position{};    // metres, world frame
+  std::array<double, 3> position{};        // metres, world frame
   std::array<double, 4> quat{1, 0, 0, 0};  // w, x, y, z
 };
 
 struct IkParams {
-  double damping = 0.05;     // lambda of (J J^T + lambda^2 I)
+  double damping = 0.05;        // lambda of (J J^T + lambda^2 I)
   double max_joint_step = 0.2;  // radians per solve, so a far target is approached smoothly
-  int iterations = 3;        // Gauss-Newton steps per solve on a scratch copy of the state
+  int iterations = 3;           // Gauss-Newton steps per solve on a scratch copy of the state
 };
 
 class IkController {
  public:
   // `site` is the end effector; `joints` the arm joints in order (each a hinge with one actuator
   // of the same index in model->actuator).
-  IkController(const mjModel* model, const std::string& site, const std::vector<std::string>& joints,
-               const IkParams& params = {});
+  IkController(const mjModel* model, const std::string& site,
+               const std::vector<std::string>& joints, const IkParams& params = {});
   ~IkController();
 
   Pose3 SitePose(const mjData* data) const;

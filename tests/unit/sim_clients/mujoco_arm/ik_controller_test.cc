@@ -69,8 +69,8 @@ TEST(Arm7Test, BadMjcfIsAConfigErrorWithMujocosMessage) {
 }
 
 TEST(IkControllerTest, ReachesCommandedPositionsWithinACentimetre) {
-  const double offsets[][3] = {{0.08, 0, 0},  {-0.08, 0, 0}, {0, 0.1, 0},      {0, -0.1, 0},
-                               {0, 0, -0.1}, {0, 0, 0.08}, {0.06, 0.06, -0.06}};
+  const double offsets[][3] = {{0.08, 0, 0}, {-0.08, 0, 0}, {0, 0.1, 0},        {0, -0.1, 0},
+                               {0, 0, -0.1}, {0, 0, 0.08},  {0.06, 0.06, -0.06}};
   for (const auto& o : offsets) {
     Arm arm;
     IkController ik(arm.model.get(), "grip", kJoints);

@@ -1,0 +1,40 @@
+#pragma once
+// Offscreen RGB rendering of a MuJoCo scene on the CPU, through Mesa's OSMesa. One renderer per
+// thread; shadows and multisampling (4x in the model's <quality offsamples>) cost about 5x a frame
+// at 128 px, so they are off unless asked for.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+namespace anyact::sim::arm {
+
+struct RenderParams {
+  int width = 128;
+  int height = 128;
+  bool shadows = false;
+};
+
+class OffscreenRenderer {
+ public:
+  // Throws core::RuntimeError when no OSMesa context can be made, or when the model's offscreen
+  // buffer (<visual><global offwidth offheight>) is smaller than the image.
+  OffscreenRenderer(const mjModel* model, const RenderParams& params = {});
+  ~OffscreenRenderer();
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  // Renders from the named camera into rgb (height x width x 3, top row first).
+  void Render(const mjModel* model, mjData* data, const std::string& camera,
+              std::vector<uint8_t>* rgb);
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+  RenderParams params_;
+};
+
+}  // namespace anyact::sim::arm
