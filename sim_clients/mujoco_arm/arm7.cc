@@ -20,7 +20,7 @@ std::string Arm7Xml(const std::string& objects) {
     <light pos="0 0 2" dir="0 0 -1" directional="true"/>
     <geom name="floor" type="plane" size="2 2 0.1" pos="0 0 -0.8" rgba="0.4 0.4 0.4 1"/>
     <geom name="table" type="box" size="0.5 0.6 0.4" pos="0 0 -0.4" rgba="0.6 0.45 0.3 1"/>
-    <camera name="agentview" pos="0.85 0 0.8" xyaxes="0 1 0 -0.62 0 0.78" fovy="55"/>
+    <camera name="agentview" pos="0.75 0 0.85" xyaxes="0 1 0 -0.574 0 0.819" fovy="65"/>
     <body name="base" pos="-0.55 0 0">
       <geom type="cylinder" size="0.07 0.05" pos="0 0 0.05" rgba="0.3 0.3 0.3 1"/>
       <body name="l1" pos="0 0 0.1">
