@@ -76,3 +76,7 @@ anyact_test(mujoco_arm_unit_test
           unit/sim_clients/mujoco_arm/offscreen_renderer_test.cc
   LIBS anyact_mujoco_arm
   LABELS unit)
+add_executable(mujoco_arm_bench bench/mujoco_arm_bench.cc)
+target_link_libraries(mujoco_arm_bench PRIVATE anyact_mujoco_arm benchmark::benchmark)
+set_target_properties(mujoco_arm_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+anyact_warnings(mujoco_arm_bench)

@@ -1,0 +1,66 @@
+// Throughput of the MuJoCo arm: physics steps, control steps (IK + 25 physics steps at 20 Hz)
+// and offscreen frames on the CPU. Run: build/bench/mujoco_arm_bench
+
+#include <benchmark/benchmark.h>
+
+#include "sim_clients/mujoco_arm/arm7.h"
+#include "sim_clients/mujoco_arm/ik_controller.h"
+#include "sim_clients/mujoco_arm/mujoco_model.h"
+#include "sim_clients/mujoco_arm/offscreen_renderer.h"
+
+namespace anyact::sim::arm {
+namespace {
+
+const std::vector<std::string> kJoints = {"j1", "j2", "j3", "j4", "j5", "j6", "j7"};
+
+struct Scene {
+  Scene()
+      : model(LoadModelFromXml(Arm7Xml("<body pos='0.05 0.1 0.03'><freejoint/><geom type='box' "
+                                       "size='0.03 0.03 0.03' rgba='0.9 0.1 0.1 1'/></body>"),
+                               "arm7")),
+        data(mj_makeData(model.get())) {
+    for (int i = 0; i < 7; ++i) data->qpos[model->jnt_qposadr[i]] = data->ctrl[i] = kArm7Home[i];
+    mj_forward(model.get(), data.get());
+  }
+  ModelPtr model;
+  DataPtr data;
+};
+
+void BM_PhysicsStep(benchmark::State& state) {
+  Scene s;
+  for (auto _ : state) mj_step(s.model.get(), s.data.get());
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PhysicsStep);
+
+void BM_ControlStep20Hz(benchmark::State& state) {
+  Scene s;
+  IkController ik(s.model.get(), "grip", kJoints);
+  Pose3 target = ik.SitePose(s.data.get());
+  target.position[0] += 0.05;
+  for (auto _ : state) {
+    ik.Solve(s.data.get(), target, s.data.get());
+    for (int i = 0; i < 25; ++i) mj_step(s.model.get(), s.data.get());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ControlStep20Hz);
+
+void BM_Render(benchmark::State& state) {
+  Scene s;
+  const int size = static_cast<int>(state.range(0));
+  OffscreenRenderer renderer(s.model.get(), {size, size, state.range(1) != 0});
+  std::vector<uint8_t> rgb;
+  for (auto _ : state) {
+    renderer.Render(s.model.get(), s.data.get(), "agentview", &rgb);
+    benchmark::DoNotOptimize(rgb.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+// llvmpipe renders on its own threads: wall time is the cost.
+BENCHMARK(BM_Render)->Args({128, 0})->Args({224, 0})->Args({128, 1})->UseRealTime();
+
+}  // namespace
+}  // namespace anyact::sim::arm
+
+BENCHMARK_MAIN();
