@@ -75,6 +75,7 @@ anyact_test(mujoco_arm_unit_test
   SOURCES unit/sim_clients/mujoco_arm/ik_controller_test.cc
           unit/sim_clients/mujoco_arm/offscreen_renderer_test.cc
           unit/sim_clients/mujoco_arm/arm7_robot_test.cc
+          unit/sim_clients/mujoco_arm/predicates_test.cc
   LIBS anyact_mujoco_arm
   LABELS unit)
 add_executable(mujoco_arm_bench bench/mujoco_arm_bench.cc)
