@@ -11,6 +11,8 @@
 #include "learning/datasets/hdf5_dataset.h"
 #include "sim_clients/planar_nav/camera.h"
 #include "sim_clients/planar_nav/episode_io.h"
+#include "sim_clients/planar_nav/house.h"
+#include "tools/nav_options.h"
 #include "tools/verbs.h"
 #include "transport/messages.h"
 
@@ -75,17 +77,13 @@ int Run(const DatagenNavOptions& o) {
   nav::CameraParams cp;
   cp.width = cp.height = o.size;
   const nav::Camera camera(cp);
-  std::map<uint64_t, std::unique_ptr<nav::World>> worlds;
-  std::map<uint64_t, nav::FloorPlan> plans;
+  std::map<uint64_t, std::unique_ptr<nav::House>> houses;
   core::Progress progress("datagen nav " + o.split, static_cast<int64_t>(n - std::min(first, n)));
   for (size_t i = first; i < n; ++i) {
     const nav::Episode& e = split.episodes[i];
-    auto& world = worlds[e.house_seed];
-    if (!world) {
-      plans[e.house_seed] = nav::GenerateFloorPlan(e.house_seed);
-      world = std::make_unique<nav::World>(plans[e.house_seed]);
-    }
-    writer.Write(Record(e, split.ground_truth.at(e.episode_id), world.get(), camera));
+    auto& house = houses[e.house_seed];
+    if (!house) house = std::make_unique<nav::House>(e.house_seed);
+    writer.Write(Record(e, split.ground_truth.at(e.episode_id), &house->world, camera));
     progress.Update(static_cast<int64_t>(i + 1 - first));
   }
   writer.Close();
@@ -100,9 +98,7 @@ void RegisterDatagenNav(CLI::App* datagen) {
   auto* sub = datagen->add_subcommand(
       "nav", "Frames and expert actions of navigation episodes, as an HDF5 dataset");
   auto o = std::make_shared<DatagenNavOptions>();
-  sub->add_option("--episodes", o->episodes, "folder from `anyact datagen nav-episodes`")
-      ->capture_default_str();
-  sub->add_option("--split", o->split, "train, val_seen or val_unseen")->capture_default_str();
+  AddEpisodeOptions(sub, &o->episodes, &o->split);
   sub->add_option("--out", o->out, "output HDF5 file (appended to if it exists)")->required();
   sub->add_option("--limit", o->limit, "only the first N episodes (0: all)");
   sub->add_option("--size", o->size, "camera image size in pixels")->capture_default_str();

@@ -8,6 +8,7 @@
 #include "core/progress.h"
 #include "sim_clients/planar_nav/episode_io.h"
 #include "sim_clients/planar_nav/evaluate.h"
+#include "tools/nav_options.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
@@ -70,9 +71,7 @@ void RegisterEval(CLI::App& app) {
   eval->require_subcommand(1);
   auto* sub = eval->add_subcommand("nav", "VLN-CE metrics of agents on navigation episodes");
   auto o = std::make_shared<EvalNavOptions>();
-  sub->add_option("--episodes", o->episodes, "folder from `anyact datagen nav-episodes`")
-      ->capture_default_str();
-  sub->add_option("--split", o->split, "train, val_seen or val_unseen")->capture_default_str();
+  AddEpisodeOptions(sub, &o->episodes, &o->split);
   sub->add_option("--agents", o->agents, "expert, random, forward")->capture_default_str();
   sub->add_option("--limit", o->limit, "only the first N episodes (0: all)");
   sub->add_option("--seed", o->seed, "seed of the random agent")->capture_default_str();

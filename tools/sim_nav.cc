@@ -13,6 +13,7 @@
 #include "sim_clients/planar_nav/episode_io.h"
 #include "sim_clients/planar_nav/map_view.h"
 #include "sim_clients/planar_nav/world.h"
+#include "tools/nav_options.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
@@ -115,8 +116,7 @@ void RegisterSim(CLI::App& app) {
   auto* sub = sim->add_subcommand("nav", "A generated house from the agent's camera and above");
   auto o = std::make_shared<SimNavOptions>();
   sub->add_option("--seed", o->seed, "house seed")->capture_default_str();
-  sub->add_option("--episodes", o->episodes, "episode folder from `anyact datagen nav-episodes`");
-  sub->add_option("--split", o->split, "split of --episodes")->capture_default_str();
+  AddEpisodeOptions(sub, &o->episodes, &o->split);
   sub->add_option("--episode", o->episode, "episode id: replays the expert's actions");
   sub->add_option("--actions", o->actions, "actions to take: F forward, L left, R right, S stop");
   sub->add_option("--render", o->render, "output .png (last frame) or .mp4 (every step)")
