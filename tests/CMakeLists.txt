@@ -63,6 +63,7 @@ anyact_test(dataset_unit_test
   SOURCES unit/learning/datasets/hdf5_dataset_test.cc
   LIBS anyact_datasets
   LABELS unit)
+add_subdirectory(unit/learning/lam)
 
 anyact_test(tools_datagen_nav_test
   SOURCES integration/tools/datagen_nav_test.cc
@@ -74,7 +75,7 @@ add_dependencies(tools_datagen_nav_test anyact)
 anyact_test(mujoco_arm_unit_test
   SOURCES unit/sim_clients/mujoco_arm/ik_controller_test.cc
           unit/sim_clients/mujoco_arm/offscreen_renderer_test.cc
-          unit/sim_clients/mujoco_arm/arm7_robot_test.cc
+          unit/sim_clients/mujoco_arm/arm_robot_test.cc
           unit/sim_clients/mujoco_arm/predicates_test.cc
   LIBS anyact_mujoco_arm
   LABELS unit)

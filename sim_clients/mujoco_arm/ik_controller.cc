@@ -1,5 +1,7 @@
 #include "sim_clients/mujoco_arm/ik_controller.h"
 
+#include <algorithm>
+
 #include <Eigen/Dense>
 
 #include "core/error.h"
@@ -34,14 +36,27 @@ Pose3 IkController::SitePose(const mjData* data) const {
   return p;
 }
 
-void IkController::Solve(const mjData* data, const Pose3& target, mjData* ctrl_out) {
+std::vector<double> IkController::Joints(const mjData* data) const {
+  std::vector<double> q(qpos_index_.size());
+  for (size_t i = 0; i < q.size(); ++i) q[i] = data->qpos[qpos_index_[i]];
+  return q;
+}
+
+double IkController::Clamp(int i, double q) const {
+  const int j = model_->actuator_trnid[2 * actuator_index_[i]];
+  if (!model_->jnt_limited[j]) return q;
+  return std::clamp(q, model_->jnt_range[2 * j], model_->jnt_range[2 * j + 1]);
+}
+
+std::vector<double> IkController::SolveJoints(const mjData* data, const Pose3& target,
+                                              int iterations) {
   const int n = num_joints();
   // Iterate on a copy of the positions; only the kinematics are needed.
   mju_copy(scratch_->qpos, data->qpos, model_->nq);
-  Eigen::VectorXd q(n), q0(n);
-  for (int i = 0; i < n; ++i) q0[i] = q[i] = data->qpos[qpos_index_[i]];
+  Eigen::VectorXd q(n);
+  for (int i = 0; i < n; ++i) q[i] = data->qpos[qpos_index_[i]];
   std::vector<mjtNum> jacp(3 * model_->nv), jacr(3 * model_->nv);
-  for (int it = 0; it < params_.iterations; ++it) {
+  for (int it = 0; it < iterations; ++it) {
     mj_kinematics(model_, scratch_);
     mj_comPos(model_, scratch_);
     const Pose3 now = SitePose(scratch_);
@@ -63,19 +78,19 @@ void IkController::Solve(const mjData* data, const Pose3& target, mjData* ctrl_o
     const double l2 = params_.damping * params_.damping;
     const Eigen::Matrix<double, 6, 6> A =
         J * J.transpose() + l2 * Eigen::Matrix<double, 6, 6>::Identity();
-    Eigen::VectorXd dq = J.transpose() * A.ldlt().solve(err);
-    q += dq;
-    for (int i = 0; i < n; ++i) scratch_->qpos[qpos_index_[i]] = q[i];
+    q += J.transpose() * A.ldlt().solve(err);
+    for (int i = 0; i < n; ++i) scratch_->qpos[qpos_index_[i]] = q[i] = Clamp(i, q[i]);
   }
-  // Bound the step, keep within joint limits, and hand the targets to the servos.
-  for (int i = 0; i < n; ++i) {
-    double step = std::clamp(q[i] - q0[i], -params_.max_joint_step, params_.max_joint_step);
-    double target_q = q0[i] + step;
-    const int j = model_->actuator_trnid[2 * actuator_index_[i]];
-    if (model_->jnt_limited[j]) {
-      target_q = std::clamp(target_q, model_->jnt_range[2 * j], model_->jnt_range[2 * j + 1]);
-    }
-    ctrl_out->ctrl[actuator_index_[i]] = target_q;
+  return std::vector<double>(q.data(), q.data() + n);
+}
+
+void IkController::Solve(const mjData* data, const Pose3& target, mjData* ctrl_out) {
+  const std::vector<double> q = SolveJoints(data, target, params_.iterations);
+  // Bound the step so a far target is approached smoothly, and hand the targets to the servos.
+  for (int i = 0; i < num_joints(); ++i) {
+    const double q0 = data->qpos[qpos_index_[i]];
+    const double step = std::clamp(q[i] - q0, -params_.max_joint_step, params_.max_joint_step);
+    ctrl_out->ctrl[actuator_index_[i]] = Clamp(i, q0 + step);
   }
 }
 

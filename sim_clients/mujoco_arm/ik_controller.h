@@ -33,6 +33,11 @@ class IkController {
   Pose3 SitePose(const mjData* data) const;
   // Writes joint position targets that move the site towards `target` into data->ctrl.
   void Solve(const mjData* data, const Pose3& target, mjData* ctrl_out);
+  // Joint positions (within limits) that put the site at `target`, from `iterations` unbounded
+  // Gauss-Newton steps starting at the joints of `data`.
+  std::vector<double> SolveJoints(const mjData* data, const Pose3& target, int iterations);
+  // Current positions of the controlled joints.
+  std::vector<double> Joints(const mjData* data) const;
   int num_joints() const { return static_cast<int>(qpos_index_.size()); }
 
  private:
@@ -40,7 +45,8 @@ class IkController {
   int site_;
   std::vector<int> qpos_index_, dof_index_, actuator_index_;
   IkParams params_;
-  mjData* scratch_;  // for the iterations, so the real state is never touched
+  double Clamp(int i, double q) const;  // to joint i's range
+  mjData* scratch_;                     // for the iterations, so the real state is never touched
 };
 
 }  // namespace anyact::sim::arm

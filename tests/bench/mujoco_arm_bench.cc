@@ -3,7 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "sim_clients/mujoco_arm/arm7.h"
+#include "sim_clients/mujoco_arm/arm_robot.h"
 #include "sim_clients/mujoco_arm/ik_controller.h"
 #include "sim_clients/mujoco_arm/mujoco_model.h"
 #include "sim_clients/mujoco_arm/offscreen_renderer.h"
@@ -15,32 +15,31 @@ const std::vector<std::string> kJoints = {"j1", "j2", "j3", "j4", "j5", "j6", "j
 
 struct Scene {
   Scene()
-      : model(LoadModelFromXml(Arm7Xml("<body pos='0.05 0.1 0.03'><freejoint/><geom type='box' "
-                                       "size='0.03 0.03 0.03' rgba='0.9 0.1 0.1 1'/></body>"),
-                               "arm7")),
-        data(mj_makeData(model.get())) {
-    for (int i = 0; i < 7; ++i) data->qpos[model->jnt_qposadr[i]] = data->ctrl[i] = kArm7Home[i];
-    mj_forward(model.get(), data.get());
-  }
-  ModelPtr model;
-  DataPtr data;
+      : robot(ArmDesignByName("arm7"),
+              "<body pos='0.05 0.1 0.03'><freejoint/><geom type='box' "
+              "size='0.03 0.03 0.03' rgba='0.9 0.1 0.1 1'/></body>"),
+        model(robot.model()),
+        data(robot.data()) {}
+  ArmRobot robot;
+  const mjModel* model;
+  mjData* data;
 };
 
 void BM_PhysicsStep(benchmark::State& state) {
   Scene s;
-  for (auto _ : state) mj_step(s.model.get(), s.data.get());
+  for (auto _ : state) mj_step(s.model, s.data);
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_PhysicsStep);
 
 void BM_ControlStep20Hz(benchmark::State& state) {
   Scene s;
-  IkController ik(s.model.get(), "grip", kJoints);
-  Pose3 target = ik.SitePose(s.data.get());
+  IkController ik(s.model, "grip", kJoints);
+  Pose3 target = ik.SitePose(s.data);
   target.position[0] += 0.05;
   for (auto _ : state) {
-    ik.Solve(s.data.get(), target, s.data.get());
-    for (int i = 0; i < 25; ++i) mj_step(s.model.get(), s.data.get());
+    ik.Solve(s.data, target, s.data);
+    for (int i = 0; i < 25; ++i) mj_step(s.model, s.data);
   }
   state.SetItemsProcessed(state.iterations());
 }
@@ -49,10 +48,10 @@ BENCHMARK(BM_ControlStep20Hz);
 void BM_Render(benchmark::State& state) {
   Scene s;
   const int size = static_cast<int>(state.range(0));
-  OffscreenRenderer renderer(s.model.get(), {size, size, state.range(1) != 0});
+  OffscreenRenderer renderer(s.model, {size, size, state.range(1) != 0});
   std::vector<uint8_t> rgb;
   for (auto _ : state) {
-    renderer.Render(s.model.get(), s.data.get(), "agentview", &rgb);
+    renderer.Render(s.model, s.data, "agentview", &rgb);
     benchmark::DoNotOptimize(rgb.data());
   }
   state.SetItemsProcessed(state.iterations());

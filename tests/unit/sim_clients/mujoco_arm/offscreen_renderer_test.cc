@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim_clients/mujoco_arm/arm7.h"
+#include "sim_clients/mujoco_arm/arm_robot.h"
 #include "sim_clients/mujoco_arm/mujoco_model.h"
 #include "sim_clients/mujoco_arm/offscreen_renderer.h"
 
@@ -10,16 +10,14 @@ namespace anyact::sim::arm {
 namespace {
 
 TEST(OffscreenRendererTest, AgentviewSeesTheTableAndARedCube) {
-  ModelPtr m = LoadModelFromXml(
-      Arm7Xml("<body pos='0.05 0.1 0.03'><freejoint/>"
-              "<geom type='box' size='0.03 0.03 0.03' rgba='0.9 0.1 0.1 1'/></body>"),
-      "arm7");
-  DataPtr d(mj_makeData(m.get()));
-  for (int i = 0; i < 7; ++i) d->qpos[m->jnt_qposadr[i]] = kArm7Home[i];
-  mj_forward(m.get(), d.get());
-  OffscreenRenderer renderer(m.get(), {128, 128, false});
+  ArmRobot robot(ArmDesignByName("arm7"),
+                 "<body pos='0.05 0.1 0.03'><freejoint/>"
+                 "<geom type='box' size='0.03 0.03 0.03' rgba='0.9 0.1 0.1 1'/></body>");
+  const mjModel* m = robot.model();
+  mjData* d = robot.data();
+  OffscreenRenderer renderer(m, {128, 128, false});
   std::vector<uint8_t> rgb;
-  renderer.Render(m.get(), d.get(), "agentview", &rgb);
+  renderer.Render(m, d, "agentview", &rgb);
   ASSERT_EQ(rgb.size(), 128u * 128 * 3);
   int red = 0, table = 0;
   for (size_t i = 0; i < rgb.size(); i += 3) {
@@ -30,7 +28,7 @@ TEST(OffscreenRendererTest, AgentviewSeesTheTableAndARedCube) {
   EXPECT_GT(table, 128 * 128 / 4) << "the table does not fill the lower view";
   // The bottom rows are table, the top-left corner is the dark background behind it.
   EXPECT_GT(rgb[(127 * 128 + 64) * 3], rgb[0]);
-  EXPECT_THROW(renderer.Render(m.get(), d.get(), "nosuch", &rgb), std::exception);
+  EXPECT_THROW(renderer.Render(m, d, "nosuch", &rgb), std::exception);
 }
 
 }  // namespace
