@@ -1,1 +1,2 @@
 add_subdirectory(datasets)
+add_subdirectory(lam)

@@ -1,0 +1,234 @@
+#include "learning/lam/latent_action_model.h"
+
+#include <string>
+
+#include "core/error.h"
+
+namespace anyact::learning::lam {
+namespace {
+
+constexpr char kOptionsKey[] = "anyact_lam_options";
+
+torch::Tensor SmallRandom(std::vector<int64_t> shape) { return torch::randn(shape) * 0.02; }
+
+BlockOptions Blocks(const LamOptions& o) { return {o.model_dim, o.heads, o.ff_dim, o.dropout}; }
+
+// The options as one tensor (field order is the file format).
+torch::Tensor PackOptions(const LamOptions& o) {
+  return torch::tensor(
+      std::vector<double>{static_cast<double>(o.stage), o.language ? 1.0 : 0.0,
+                          double(o.feature_dim), double(o.num_patches), double(o.model_dim),
+                          double(o.heads), double(o.ff_dim), double(o.encoder_blocks),
+                          double(o.decoder_blocks), double(o.num_queries), double(o.num_codes),
+                          double(o.code_dim), o.commitment, double(o.dead_after_batches), o.dropout,
+                          double(o.vocab_size), double(o.max_words), double(o.text_layers)},
+      torch::kDouble);
+}
+
+LamOptions UnpackOptions(const torch::Tensor& t) {
+  auto v = [&](int i) { return t[i].item<double>(); };
+  auto n = [&](int i) { return static_cast<int64_t>(v(i)); };
+  LamOptions o;
+  o.stage = static_cast<int>(n(0));
+  o.language = v(1) != 0;
+  o.feature_dim = n(2), o.num_patches = n(3), o.model_dim = n(4), o.heads = n(5);
+  o.ff_dim = n(6), o.encoder_blocks = n(7), o.decoder_blocks = n(8), o.num_queries = n(9);
+  o.num_codes = n(10), o.code_dim = n(11), o.commitment = v(12), o.dead_after_batches = n(13);
+  o.dropout = v(14), o.vocab_size = n(15), o.max_words = n(16), o.text_layers = n(17);
+  return o;
+}
+
+}  // namespace
+
+void LamOptions::Validate() const {
+  auto bad = [](const char* key, auto value, const char* why) {
+    throw core::ConfigError("latent action model", key, std::to_string(value), why);
+  };
+  if (stage != 1 && stage != 2) bad("stage", stage, "must be 1 or 2");
+  if (feature_dim < 1) bad("feature_dim", feature_dim, "must be >= 1");
+  if (num_patches < 1) bad("num_patches", num_patches, "must be >= 1");
+  if (heads < 1 || model_dim < 1 || model_dim % heads != 0)
+    bad("model_dim", model_dim, "must be a positive multiple of heads");
+  if (ff_dim < 1) bad("ff_dim", ff_dim, "must be >= 1");
+  if (encoder_blocks < 1) bad("encoder_blocks", encoder_blocks, "must be >= 1");
+  if (decoder_blocks < 1) bad("decoder_blocks", decoder_blocks, "must be >= 1");
+  if (num_queries < 1) bad("num_queries", num_queries, "must be >= 1");
+  if (code_dim < 1) bad("code_dim", code_dim, "must be >= 1");
+  if (!(dropout >= 0 && dropout < 1)) bad("dropout", dropout, "must be in [0, 1)");
+  if (UsesLanguage()) {
+    if (vocab_size < 4) bad("vocab_size", vocab_size, "stage 1 with language needs a vocabulary");
+    if (max_words < 2) bad("max_words", max_words, "must be >= 2");
+    if (text_layers < 1) bad("text_layers", text_layers, "must be >= 1");
+  }
+  VectorQuantizerOptions{num_codes, code_dim, commitment, dead_after_batches}.Validate();
+}
+
+LatentActionModelImpl::LatentActionModelImpl(const LamOptions& options) : options_(options) {
+  options_.Validate();
+  const LamOptions& o = options_;
+  const int64_t e = o.model_dim, n = o.num_queries;
+  const VectorQuantizerOptions vq{o.num_codes, o.code_dim, o.commitment, o.dead_after_batches};
+  enc_in_ = register_module("enc_in", torch::nn::Linear(o.feature_dim, e));
+  enc_pos_ = register_parameter("enc_pos", SmallRandom({o.num_patches, e}));
+  frame_emb_ = register_parameter("frame_emb", SmallRandom({2, e}));
+  queries_ti_ = register_parameter("queries_ti", SmallRandom({n, e}));
+  enc_blocks_ = register_module("enc_blocks", torch::nn::ModuleList());
+  for (int64_t i = 0; i < o.encoder_blocks; ++i)
+    enc_blocks_->push_back(SpatialTemporalBlock(Blocks(o)));
+  enc_norm_ = register_module("enc_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({e})));
+  pre_ti_ = register_module("pre_ti", torch::nn::Linear(e, o.code_dim));
+  post_ti_ = register_module("post_ti", torch::nn::Linear(o.code_dim, e));
+  vq_ti_ = register_module("vq_ti", VectorQuantizer(vq));
+  if (o.stage == 2) {
+    queries_tc_ = register_parameter("queries_tc", SmallRandom({n, e}));
+    pre_tc_ = register_module("pre_tc", torch::nn::Linear(e, o.code_dim));
+    post_tc_ = register_module("post_tc", torch::nn::Linear(o.code_dim, e));
+    vq_tc_ = register_module("vq_tc", VectorQuantizer(vq));
+  }
+  if (o.UsesLanguage()) {
+    text_ =
+        register_module("text", TextEncoder(o.vocab_size, o.max_words, o.text_layers, Blocks(o)));
+    enc_text_ = register_module("enc_text", torch::nn::Linear(e, e));
+    dec_text_ = register_module("dec_text", torch::nn::Linear(e, e));
+  }
+  dec_in_ = register_module("dec_in", torch::nn::Linear(o.feature_dim, e));
+  dec_pos_ = register_parameter("dec_pos", SmallRandom({o.num_patches, e}));
+  dec_action_pos_ = register_parameter("dec_action_pos", SmallRandom({2 * n, e}));
+  dec_layers_ = register_module("dec_layers", torch::nn::ModuleList());
+  for (int64_t i = 0; i < o.decoder_blocks; ++i) dec_layers_->push_back(MakeLayer(Blocks(o)));
+  dec_norm_ = register_module("dec_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({e})));
+  dec_out_ = register_module("dec_out", torch::nn::Linear(e, o.feature_dim));
+}
+
+std::pair<torch::Tensor, torch::Tensor> LatentActionModelImpl::Encode(
+    const torch::Tensor& o_t, const torch::Tensor& o_tk, const torch::Tensor& text,
+    const torch::Tensor& text_mask) {
+  const int64_t b = o_t.size(0), n = options_.num_queries;
+  // Frames: B x 2 x P x E, with patch positions and which-frame embeddings.
+  torch::Tensor frames = enc_in_(torch::stack({o_t, o_tk}, 1)) + enc_pos_;
+  std::vector<torch::Tensor> parts = {frames};
+  // Action queries (and the instruction) join every frame's spatial sequence.
+  torch::Tensor queries =
+      queries_tc_.defined() ? torch::cat({queries_ti_, queries_tc_}) : queries_ti_;
+  parts.push_back(queries.unsqueeze(0).unsqueeze(0).expand({b, 2, -1, -1}));
+  torch::Tensor mask;
+  if (text.defined()) {
+    parts.push_back(enc_text_(text).unsqueeze(1).expand({-1, 2, -1, -1}));
+    const int64_t s = options_.num_patches + queries.size(0);
+    mask = torch::cat({torch::zeros({b, s}, torch::kBool), text_mask}, 1);
+  }
+  torch::Tensor x = torch::cat(parts, 2) + frame_emb_.view({1, 2, 1, -1});
+  for (const auto& block : *enc_blocks_) x = block->as<SpatialTemporalBlock>()->forward(x, mask);
+  // The queries of the later frame have seen both frames (causal temporal attention).
+  const torch::Tensor actions = enc_norm_(
+      x.select(1, 1).slice(1, options_.num_patches, options_.num_patches + queries.size(0)));
+  if (!queries_tc_.defined()) return {actions, {}};
+  return {actions.slice(1, 0, n), actions.slice(1, n, 2 * n)};
+}
+
+torch::Tensor LatentActionModelImpl::Decode(const torch::Tensor& o_t, const torch::Tensor& actions,
+                                            const torch::Tensor& text,
+                                            const torch::Tensor& text_mask) {
+  const int64_t b = o_t.size(0), p = options_.num_patches;
+  std::vector<torch::Tensor> parts = {dec_in_(o_t) + dec_pos_,
+                                      actions + dec_action_pos_.slice(0, 0, actions.size(1))};
+  torch::Tensor mask;
+  if (text.defined()) {
+    parts.push_back(dec_text_(text));
+    mask = torch::cat({torch::zeros({b, p + actions.size(1)}, torch::kBool), text_mask}, 1);
+  }
+  const torch::Tensor h = RunBatchFirst(dec_layers_, torch::cat(parts, 1), mask);
+  return dec_out_(dec_norm_(h.slice(1, 0, p)));
+}
+
+LamOutput LatentActionModelImpl::forward(const torch::Tensor& o_t, const torch::Tensor& o_tk,
+                                         const torch::Tensor& words) {
+  const LamOptions& o = options_;
+  TORCH_CHECK(o_t.dim() == 3 && o_t.size(1) == o.num_patches && o_t.size(2) == o.feature_dim &&
+                  o_t.sizes() == o_tk.sizes(),
+              "latent action model: features ", o_t.sizes(), " and ", o_tk.sizes(), " are not B x ",
+              o.num_patches, " x ", o.feature_dim);
+  torch::Tensor text, text_mask;
+  if (o.UsesLanguage()) {
+    TORCH_CHECK(words.defined() && words.dim() == 2 && words.size(0) == o_t.size(0),
+                "latent action model: stage 1 with language needs B x L word ids");
+    text = text_->forward(words);
+    text_mask = TextEncoder::Impl::PaddingMask(words);
+  }
+  const auto [a_ti, a_tc] = Encode(o_t, o_tk, text, text_mask);
+  LamOutput out;
+  out.ti = vq_ti_->forward(pre_ti_(a_ti));
+  torch::Tensor actions = post_ti_(out.ti.quantized);
+  if (a_tc.defined()) {
+    out.tc = vq_tc_->forward(pre_tc_(a_tc));
+    actions = torch::cat({actions, post_tc_(out.tc->quantized)}, 1);
+  }
+  out.prediction = Decode(o_t, actions, text, text_mask);
+  out.recon_loss = torch::mse_loss(out.prediction, o_tk);
+  // A frozen codebook's own loss has no gradient; its commitment still keeps the encoder's
+  // stage-1 tokens near the frozen codes.
+  out.loss = out.recon_loss + (vq_ti_->frozen() ? out.ti.commitment_loss : out.ti.loss);
+  if (out.tc) out.loss = out.loss + out.tc->loss;
+  return out;
+}
+
+void LatentActionModelImpl::CopyMatchingFrom(const LatentActionModelImpl& src) {
+  torch::NoGradGuard no_grad;
+  auto copy = [](const auto& from, auto to) {
+    for (const auto& item : from) {
+      torch::Tensor* dst = to.find(item.key());
+      if (dst && dst->sizes() == item.value().sizes()) dst->copy_(item.value());
+    }
+  };
+  copy(src.named_parameters(), named_parameters());
+  copy(src.named_buffers(), named_buffers());
+}
+
+void LatentActionModelImpl::FreezeStage1() {
+  queries_ti_.set_requires_grad(false);
+  for (auto& p : pre_ti_->parameters()) p.set_requires_grad(false);
+  for (auto& p : post_ti_->parameters()) p.set_requires_grad(false);
+  vq_ti_->SetFrozen(true);
+}
+
+std::vector<torch::Tensor> LatentActionModelImpl::TrainableParameters() {
+  std::vector<torch::Tensor> out;
+  for (auto& p : parameters())
+    if (p.requires_grad()) out.push_back(p);
+  return out;
+}
+
+LatentActionModel MakeStage2(const LatentActionModel& stage1) {
+  LamOptions o = stage1->options();
+  o.stage = 2;
+  LatentActionModel stage2(o);
+  stage2->CopyMatchingFrom(*stage1);
+  stage2->FreezeStage1();
+  return stage2;
+}
+
+void SaveLam(const LatentActionModel& model, const std::string& path) {
+  torch::serialize::OutputArchive archive;
+  model->save(archive);
+  archive.write(kOptionsKey, PackOptions(model->options()));
+  archive.save_to(path);
+}
+
+LatentActionModel LoadLam(const std::string& path) {
+  torch::serialize::InputArchive archive;
+  torch::Tensor packed;
+  try {
+    archive.load_from(path);
+  } catch (const c10::Error& e) {
+    throw core::RuntimeError(path +
+                             ": cannot read a latent action model: " + e.what_without_backtrace());
+  }
+  if (!archive.try_read(kOptionsKey, packed) || packed.numel() != PackOptions({}).numel())
+    throw core::RuntimeError(path + ": not a latent action model saved by anyact");
+  LatentActionModel model(UnpackOptions(packed));
+  model->load(archive);
+  if (model->options().stage == 2) model->FreezeStage1();
+  return model;
+}
+
+}  // namespace anyact::learning::lam

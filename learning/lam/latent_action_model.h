@@ -1,0 +1,116 @@
+#pragma once
+// The latent action model of UniVLA (section III-A) at small scale. An inverse-dynamics encoder
+// (spatial-temporal transformer over the patch features of o_t and o_t+k plus N learnable action
+// queries) yields N action tokens, vector-quantised; a forward-dynamics decoder (spatial
+// transformer) predicts the patch features of o_t+k from those of o_t and the quantised tokens.
+//   Stage 1: the instruction conditions encoder and decoder; codebook = task-irrelevant change.
+//   Stage 2: stage-1 queries and quantiser frozen; N new queries and a new codebook, no language:
+//            the task-centric tokens.
+//   Genie-style ablation: stage 1 with language = false (one codebook for all change).
+//
+//   LatentActionModel s1(LamOptions{.vocab_size = tok.size()});
+//   LamOutput out = s1->forward(o_t, o_tk, words);   // B x P x D, B x P x D, B x L
+//   out.loss.backward();
+//   LatentActionModel s2 = MakeStage2(s1);           // copies, then freezes the stage-1 parts
+//   torch::Tensor tokens = s2->forward(o_t, o_tk).tc.indices;   // B x N task-centric codes
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <torch/torch.h>
+
+#include "learning/lam/lam_blocks.h"
+#include "learning/lam/vector_quantizer.h"
+
+namespace anyact::learning::lam {
+
+struct LamOptions {
+  int stage = 1;             // 1 or 2
+  bool language = true;      // stage 1 only: false is the Genie-style ablation
+  int64_t feature_dim = 64;  // D of the backbone's patch features (input and target)
+  int64_t num_patches = 64;  // P
+  int64_t model_dim = 128;   // transformer width
+  int64_t heads = 4;
+  int64_t ff_dim = 256;
+  int64_t encoder_blocks = 4;  // spatial-temporal blocks
+  int64_t decoder_blocks = 4;  // spatial layers
+  int64_t num_queries = 4;     // N action tokens per codebook
+  int64_t num_codes = 16;      // |C|
+  int64_t code_dim = 32;       // tokens are projected to this size for quantisation
+  double commitment = 0.25;
+  int64_t dead_after_batches = 50;
+  double dropout = 0.0;
+  int64_t vocab_size = 0;  // WordTokenizer::size(); needed when language
+  int64_t max_words = 24;
+  int64_t text_layers = 2;
+  void Validate() const;  // throws core::ConfigError naming the key and value
+  bool UsesLanguage() const { return stage == 1 && language; }
+};
+
+struct LamOutput {
+  torch::Tensor prediction;    // B x P x D, the predicted features of o_t+k
+  torch::Tensor recon_loss;    // MSE to o_t+k's features
+  VqOutput ti;                 // stage-1 tokens (task-irrelevant; all change when language = false)
+  std::optional<VqOutput> tc;  // stage-2 tokens (task-centric)
+  torch::Tensor loss;          // recon + VQ terms of the trainable quantisers
+};
+
+class LatentActionModelImpl : public torch::nn::Module {
+ public:
+  explicit LatentActionModelImpl(const LamOptions& options);
+
+  // o_t, o_tk: B x P x D; words: B x L ids (required when UsesLanguage, ignored otherwise).
+  LamOutput forward(const torch::Tensor& o_t, const torch::Tensor& o_tk,
+                    const torch::Tensor& words = {});
+
+  // Copies every parameter and buffer of src whose name and shape match (stage 1 -> stage 2).
+  void CopyMatchingFrom(const LatentActionModelImpl& src);
+  // Stage 2: stage-1 queries, projections and codebook get no gradient and no restarts.
+  void FreezeStage1();
+  std::vector<torch::Tensor> TrainableParameters();
+
+  const LamOptions& options() const { return options_; }
+  VectorQuantizer vq_ti() const { return vq_ti_; }
+  VectorQuantizer vq_tc() const { return vq_tc_; }  // null in stage 1
+  torch::Tensor queries_ti() const { return queries_ti_; }
+
+ private:
+  // B x N x E action tokens from the encoder, for the stage-1 and (stage 2) stage-2 queries.
+  std::pair<torch::Tensor, torch::Tensor> Encode(const torch::Tensor& o_t,
+                                                 const torch::Tensor& o_tk,
+                                                 const torch::Tensor& text,
+                                                 const torch::Tensor& text_mask);
+  torch::Tensor Decode(const torch::Tensor& o_t, const torch::Tensor& actions,
+                       const torch::Tensor& text, const torch::Tensor& text_mask);
+
+  LamOptions options_;
+  // Encoder.
+  torch::nn::Linear enc_in_{nullptr};
+  torch::Tensor enc_pos_, frame_emb_;      // P x E, 2 x E
+  torch::Tensor queries_ti_, queries_tc_;  // N x E each
+  torch::nn::ModuleList enc_blocks_{nullptr};
+  torch::nn::LayerNorm enc_norm_{nullptr};
+  // Quantisers, with projections to and from the code size.
+  torch::nn::Linear pre_ti_{nullptr}, post_ti_{nullptr}, pre_tc_{nullptr}, post_tc_{nullptr};
+  VectorQuantizer vq_ti_{nullptr}, vq_tc_{nullptr};
+  // Language (stage 1).
+  TextEncoder text_{nullptr};
+  torch::nn::Linear enc_text_{nullptr}, dec_text_{nullptr};
+  // Decoder.
+  torch::nn::Linear dec_in_{nullptr}, dec_out_{nullptr};
+  torch::Tensor dec_pos_, dec_action_pos_;  // P x E, 2N x E
+  torch::nn::ModuleList dec_layers_{nullptr};
+  torch::nn::LayerNorm dec_norm_{nullptr};
+};
+TORCH_MODULE(LatentActionModel);
+
+// A stage-2 model initialised from a trained stage-1 model, stage-1 parts frozen.
+LatentActionModel MakeStage2(const LatentActionModel& stage1);
+
+// Module parameters plus the options, in one file; Load throws core::RuntimeError naming path.
+void SaveLam(const LatentActionModel& model, const std::string& path);
+LatentActionModel LoadLam(const std::string& path);
+
+}  // namespace anyact::learning::lam

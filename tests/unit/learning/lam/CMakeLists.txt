@@ -1,0 +1,11 @@
+# Latent action model: frame pairs (no libtorch) and the torch parts, at tiny sizes.
+anyact_test(lam_frame_pairs_test
+  SOURCES frame_pairs_test.cc
+  LIBS anyact_lam
+  LABELS unit)
+
+anyact_test(lam_unit_test
+  SOURCES vector_quantizer_test.cc word_tokenizer_test.cc patch_backbone_test.cc
+          latent_action_model_test.cc
+  LIBS anyact_lam
+  LABELS unit)

@@ -1,0 +1,154 @@
+// The latent action model at tiny sizes: shapes, stage-1 language conditioning, a stage-2 step
+// that leaves the stage-1 codebook bit-identical, learning on a toy shift, and save/load.
+
+#include "learning/lam/latent_action_model.h"
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "learning/lam/word_tokenizer.h"
+
+namespace anyact::learning::lam {
+namespace {
+
+LamOptions Tiny(int stage, bool language = true) {
+  LamOptions o;
+  o.stage = stage;
+  o.language = language;
+  o.feature_dim = 8;
+  o.num_patches = 9;
+  o.model_dim = 16;
+  o.heads = 2;
+  o.ff_dim = 32;
+  o.encoder_blocks = 2;
+  o.decoder_blocks = 2;
+  o.num_codes = 6;
+  o.code_dim = 4;
+  o.dead_after_batches = 1;  // restarts fire on every step, so a frozen codebook is tested hard
+  o.vocab_size = 10;
+  o.max_words = 5;
+  o.text_layers = 1;
+  return o;
+}
+
+torch::Tensor Words(int64_t b) { return torch::randint(3, 10, {b, 5}, torch::kInt64); }
+
+TEST(LatentActionModelTest, StageOneShapesAndLanguage) {
+  torch::manual_seed(10);
+  LatentActionModel lam(Tiny(1));
+  const auto o_t = torch::randn({3, 9, 8}), o_tk = torch::randn({3, 9, 8});
+  auto words = Words(3);
+  LamOutput out = lam->forward(o_t, o_tk, words);
+  EXPECT_EQ(out.prediction.sizes(), o_t.sizes());
+  EXPECT_EQ(out.ti.indices.sizes(), (std::vector<int64_t>{3, 4}));
+  EXPECT_FALSE(out.tc.has_value());
+  EXPECT_TRUE(std::isfinite(out.loss.item<float>()));
+  // The instruction reaches the prediction: other words, other output.
+  lam->eval();
+  const auto a = lam->forward(o_t, o_tk, words).prediction;
+  words.select(1, 1).fill_(9);
+  words.select(1, 2).fill_(4);
+  const auto b = lam->forward(o_t, o_tk, words).prediction;
+  EXPECT_FALSE(torch::allclose(a, b));
+  // Padding is masked out: the same words with one more pad slot predict the same.
+  auto padded = words.clone();
+  padded.select(1, 4).fill_(WordTokenizer::kPad);
+  EXPECT_TRUE(torch::allclose(lam->forward(o_t, o_tk, padded).prediction,
+                              lam->forward(o_t, o_tk, padded.slice(1, 0, 4)).prediction, 1e-5,
+                              1e-6));
+  // Genie-style: no language needed.
+  LatentActionModel genie(Tiny(1, false));
+  EXPECT_EQ(genie->forward(o_t, o_tk).prediction.sizes(), o_t.sizes());
+}
+
+TEST(LatentActionModelTest, StageTwoStepLeavesStageOneCodebookBitIdentical) {
+  torch::manual_seed(11);
+  LatentActionModel s1(Tiny(1));
+  const auto o_t = torch::randn({4, 9, 8}), o_tk = torch::randn({4, 9, 8});
+  {
+    torch::optim::AdamW opt(s1->parameters(), torch::optim::AdamWOptions(1e-3));
+    LamOutput out = s1->forward(o_t, o_tk, Words(4));
+    out.loss.backward();
+    opt.step();
+  }
+  LatentActionModel s2 = MakeStage2(s1);
+  EXPECT_TRUE(torch::equal(s2->vq_ti()->codebook(), s1->vq_ti()->codebook()));
+  const auto codebook = s2->vq_ti()->codebook().clone();
+  const auto queries = s2->queries_ti().clone();
+  const auto new_codebook = s2->vq_tc()->codebook().clone();
+  s2->train();
+  torch::optim::AdamW opt(s2->TrainableParameters(),
+                          torch::optim::AdamWOptions(1e-2).weight_decay(0.1));
+  for (int step = 0; step < 3; ++step) {
+    opt.zero_grad();
+    LamOutput out = s2->forward(o_t + 0.1 * step, o_tk);
+    ASSERT_TRUE(out.tc.has_value());
+    EXPECT_EQ(out.tc->indices.sizes(), (std::vector<int64_t>{4, 4}));
+    out.loss.backward();
+    opt.step();
+  }
+  EXPECT_TRUE(torch::equal(s2->vq_ti()->codebook(), codebook));
+  EXPECT_TRUE(torch::equal(s2->queries_ti(), queries));
+  EXPECT_FALSE(torch::equal(s2->vq_tc()->codebook(), new_codebook));  // the new one trains
+  // The trainable count excludes exactly the frozen stage-1 parts.
+  const int64_t frozen = CountParameters(*s2) - CountParameters(*s2, true);
+  const LamOptions o = Tiny(2);
+  EXPECT_EQ(frozen, o.num_codes * o.code_dim + o.num_queries * o.model_dim +
+                        2 * (o.model_dim * o.code_dim) + o.code_dim + o.model_dim);
+}
+
+TEST(LatentActionModelTest, LearnsAToyShift) {
+  // o_t+k is o_t plus one of two offsets: the tokens must carry which one.
+  torch::manual_seed(12);
+  LamOptions o = Tiny(1, false);
+  o.dead_after_batches = 20;
+  LatentActionModel lam(o);
+  torch::optim::AdamW opt(lam->parameters(), torch::optim::AdamWOptions(3e-3));
+  float first = 0, last = 0;
+  for (int step = 0; step < 150; ++step) {
+    const auto o_t = torch::randn({16, 9, 8});
+    const auto sign = (torch::randint(0, 2, {16, 1, 1}) * 2 - 1).to(torch::kFloat);
+    const auto o_tk = o_t + sign * 1.5;
+    opt.zero_grad();
+    LamOutput out = lam->forward(o_t, o_tk);
+    out.loss.backward();
+    opt.step();
+    (step == 0 ? first : last) = out.recon_loss.item<float>();
+  }
+  EXPECT_LT(last, 0.5f * first) << "first " << first << " last " << last;
+}
+
+TEST(LatentActionModelTest, SaveAndLoadRoundTrip) {
+  torch::manual_seed(13);
+  LatentActionModel s2 = MakeStage2(LatentActionModel(Tiny(1)));
+  const std::string path = ::testing::TempDir() + "anyact_lam_roundtrip.pt";
+  SaveLam(s2, path);
+  LatentActionModel back = LoadLam(path);
+  EXPECT_EQ(back->options().stage, 2);
+  EXPECT_TRUE(back->vq_ti()->frozen());
+  EXPECT_FALSE(back->vq_tc()->frozen());
+  s2->eval();
+  back->eval();
+  const auto o_t = torch::randn({2, 9, 8}), o_tk = torch::randn({2, 9, 8});
+  EXPECT_TRUE(torch::equal(s2->forward(o_t, o_tk).prediction, back->forward(o_t, o_tk).prediction));
+  std::filesystem::remove(path);
+  EXPECT_THROW(LoadLam(path), core::RuntimeError);
+}
+
+TEST(LatentActionModelTest, BadOptionsNameTheKey) {
+  LamOptions o = Tiny(1);
+  o.vocab_size = 0;
+  try {
+    LatentActionModel lam(o);
+    FAIL();
+  } catch (const core::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("vocab_size=0"), std::string::npos) << e.what();
+  }
+  o = Tiny(3);
+  EXPECT_THROW(LatentActionModel{o}, core::ConfigError);
+}
+
+}  // namespace
+}  // namespace anyact::learning::lam
