@@ -77,6 +77,7 @@ anyact_test(mujoco_arm_unit_test
           unit/sim_clients/mujoco_arm/offscreen_renderer_test.cc
           unit/sim_clients/mujoco_arm/arm_robot_test.cc
           unit/sim_clients/mujoco_arm/predicates_test.cc
+          unit/sim_clients/mujoco_arm/arm_scene_test.cc
   LIBS anyact_mujoco_arm
   LABELS unit)
 add_executable(mujoco_arm_bench bench/mujoco_arm_bench.cc)

@@ -123,6 +123,7 @@ void RegisterSim(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--size", o->size, "camera image size in pixels")->capture_default_str();
   SetAction(sub, [o] { return RunSimNav(*o); });
+  RegisterSimArm(sim);
 }
 
 }  // namespace anyact::tools

@@ -11,9 +11,11 @@ namespace anyact::tools {
 void RegisterEcho(CLI::App& app);
 void RegisterBench(CLI::App& app);
 void RegisterSim(CLI::App& app);
+void RegisterSimArm(CLI::App* sim);
 void RegisterDatagen(CLI::App& app);
 void RegisterDatagenNav(CLI::App* datagen);
 void RegisterEval(CLI::App& app);
+void RegisterTrainLam(CLI::App& app);
 
 // Records the action of a parsed subcommand.
 void SetAction(CLI::App* sub, std::function<int()> action);

@@ -10,18 +10,18 @@
 namespace anyact::sim::arm {
 
 enum class ActionSpace {
-  kDeltaPose,          // LIBERO: dpos(3) x position_scale, axis-angle(3) x rotation_scale, grip
-  kDeltaPositionYaw,   // dpos(3) x position_scale, dyaw x rotation_scale, grip (pointing down)
-  kJointDelta,         // one delta per arm joint x joint_scale, grip
+  kDeltaPose,         // LIBERO: dpos(3) x position_scale, axis-angle(3) x rotation_scale, grip
+  kDeltaPositionYaw,  // dpos(3) x position_scale, dyaw x rotation_scale, grip (pointing down)
+  kJointDelta,        // one delta per arm joint x joint_scale, grip
 };
 
 struct ChainJoint {
-  std::string type = "hinge";       // hinge or slide
+  std::string type = "hinge";  // hinge or slide
   std::array<double, 3> axis{0, 0, 1};
   std::array<double, 3> body_pos{};  // of this joint's body in its parent's frame
   double lower = -2.9, upper = 2.9;
-  double kp = 600;       // position servo gain
-  std::string geom;      // MJCF of the link's geoms, in the body's frame ("" for none)
+  double kp = 600;   // position servo gain
+  std::string geom;  // MJCF of the link's geoms, in the body's frame ("" for none)
 };
 
 struct ArmDesign {
@@ -29,8 +29,8 @@ struct ArmDesign {
   std::array<double, 3> base_pos{};
   std::string base_geom;
   std::vector<ChainJoint> joints;
-  std::array<double, 4> hand_quat{1, 0, 0, 0};  // the gripper's frame on the last link
-  std::vector<double> home_seed;                // a joint guess near the home pose
+  std::array<double, 4> hand_quat{1, 0, 0, 0};          // the gripper's frame on the last link
+  std::vector<double> home_seed;                        // a joint guess near the home pose
   std::array<double, 3> home_position{-0.12, 0, 0.22};  // gripper site at home, pointing down
   double home_yaw = 0;
   std::string camera;      // name of the camera the embodiment sees through

@@ -27,8 +27,9 @@ std::string LookAtCamera(const char* name, std::array<double, 3> pos, std::array
   mju_cross(x, f, up);
   mju_normalize3(x);
   mju_cross(y, x, f);
-  return fmt::format(R"(<camera name="{}" pos="{} {} {}" xyaxes="{:.4f} {:.4f} {:.4f} {:.4f} {:.4f} {:.4f}" fovy="{}"/>)",
-                     name, pos[0], pos[1], pos[2], x[0], x[1], x[2], y[0], y[1], y[2], fovy);
+  return fmt::format(
+      R"(<camera name="{}" pos="{} {} {}" xyaxes="{:.4f} {:.4f} {:.4f} {:.4f} {:.4f} {:.4f}" fovy="{}"/>)",
+      name, pos[0], pos[1], pos[2], x[0], x[1], x[2], y[0], y[1], y[2], fovy);
 }
 
 ChainJoint Hinge(char axis, std::array<double, 3> pos, double lo, double hi, std::string geom) {
@@ -56,7 +57,8 @@ ArmDesign Arm7() {
               Hinge('z', {0, 0, 0.08}, -2.9, 2.9, "")};
   d.home_seed = {0.0, 0.35, 0.0, 1.85, 0.0, 0.94, 0.0};
   d.camera = "agentview";
-  d.camera_xml = R"(<camera name="agentview" pos="0.75 0 0.85" xyaxes="0 1 0 -0.574 0 0.819" fovy="65"/>)";
+  d.camera_xml =
+      R"(<camera name="agentview" pos="0.75 0 0.85" xyaxes="0 1 0 -0.574 0 0.819" fovy="65"/>)";
   d.control_rate_hz = 20;
   d.action_space = ActionSpace::kDeltaPose;
   return d;
@@ -78,7 +80,7 @@ ArmDesign Arm6() {
               Hinge('z', {0, 0, 0.06}, -2.9, 2.9, "")};
   d.home_seed = {0.0, 0.2, 1.9, 0.0, 1.0, 0.0};
   d.camera = "leftview";
-  d.camera_xml = LookAtCamera("leftview", {0.3, 0.7, 0.75}, {-0.05, 0, 0.05}, 60);
+  d.camera_xml = LookAtCamera("leftview", {-0.25, 0.8, 0.8}, {-0.05, -0.05, 0.0}, 55);
   d.control_rate_hz = 10;
   d.action_space = ActionSpace::kDeltaPositionYaw;
   d.position_scale = 0.06;

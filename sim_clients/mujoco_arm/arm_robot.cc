@@ -85,8 +85,8 @@ void ArmRobot::Reset() {
 void ArmRobot::MoveGoal(const Pose3& now, const std::array<double, 3>& dpos, const double* drot) {
   constexpr double kLeash = 0.03;  // metres
   for (int i = 0; i < 3; ++i) {
-    goal_.position[i] = std::clamp(goal_.position[i] + dpos[i], now.position[i] - kLeash,
-                                   now.position[i] + kLeash);
+    goal_.position[i] =
+        std::clamp(goal_.position[i] + dpos[i], now.position[i] - kLeash, now.position[i] + kLeash);
   }
   mjtNum axis[3] = {drot[0], drot[1], drot[2]};
   const mjtNum angle = mju_normalize3(axis);
@@ -138,8 +138,8 @@ core::Status ArmRobot::Step(std::span<const double> action, std::vector<double>*
       constexpr double kLeash = 0.3;  // radians
       for (int i = 0; i + 1 < n; ++i) {
         const double q = data_->qpos[model_->jnt_qposadr[i]];
-        const double g = std::clamp(joint_goal_[i] + a[i] * design_.joint_scale, q - kLeash,
-                                    q + kLeash);
+        const double g =
+            std::clamp(joint_goal_[i] + a[i] * design_.joint_scale, q - kLeash, q + kLeash);
         data_->ctrl[i] = joint_goal_[i] =
             std::clamp(g, design_.joints[i].lower, design_.joints[i].upper);
       }
@@ -201,8 +201,8 @@ std::vector<double> ArmRobot::ActionToward(const std::array<double, 3>& position
     case ActionSpace::kJointDelta: {
       std::array<double, 3> waypoint;
       for (int i = 0; i < 3; ++i) waypoint[i] = now.position[i] + delta[i];
-      const std::vector<double> q = ik_.SolveJoints(
-          data_.get(), DownPose(waypoint, YawOf(now) + dyaw), 10);
+      const std::vector<double> q =
+          ik_.SolveJoints(data_.get(), DownPose(waypoint, YawOf(now) + dyaw), 10);
       for (size_t i = 0; i < q.size(); ++i) a[i] = (q[i] - joint_goal_[i]) / design_.joint_scale;
       break;
     }
@@ -220,9 +220,12 @@ std::vector<float> ArmRobot::Proprio() const {
   const Pose3 p = GripperPose();
   mjtNum vel[3];
   mju_quat2Vel(vel, p.quat.data(), 1.0);
-  return {static_cast<float>(p.position[0]), static_cast<float>(p.position[1]),
-          static_cast<float>(p.position[2]), static_cast<float>(vel[0]),
-          static_cast<float>(vel[1]),        static_cast<float>(vel[2]),
+  return {static_cast<float>(p.position[0]),
+          static_cast<float>(p.position[1]),
+          static_cast<float>(p.position[2]),
+          static_cast<float>(vel[0]),
+          static_cast<float>(vel[1]),
+          static_cast<float>(vel[2]),
           static_cast<float>(data_->qpos[finger_qpos_[0]]),
           static_cast<float>(data_->qpos[finger_qpos_[1]])};
 }

@@ -58,7 +58,7 @@ class ArmRobot {
   DataPtr data_;
   IkController ik_;
   int substeps_;
-  int left_, right_;            // finger actuators
+  int left_, right_;  // finger actuators
   int finger_qpos_[2];
   std::vector<int> chain_dofs_;  // gravity-compensated
   std::vector<double> home_;

@@ -30,6 +30,8 @@ class OffscreenRenderer {
   // Renders from the named camera into rgb (height x width x 3, top row first).
   void Render(const mjModel* model, mjData* data, const std::string& camera,
               std::vector<uint8_t>* rgb);
+  int width() const { return params_.width; }
+  int height() const { return params_.height; }
 
  private:
   struct State;

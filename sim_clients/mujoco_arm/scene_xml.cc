@@ -10,7 +10,7 @@ std::string Gripper(const ArmDesign& d) {
   const auto& q = d.hand_quat;
   return fmt::format(R"(
 <body name="hand" quat="{} {} {} {}">
-  <geom type="box" size="0.02 0.06 0.015" pos="0 0 0.015" rgba="0.9 0.9 0.9 1"/>
+  <geom type="box" size="0.015 0.06 0.015" pos="0 0 0.015" rgba="0.9 0.9 0.9 1"/>
   <site name="grip" pos="0 0 0.085" size="0.005" rgba="1 0 0 0"/>
   <body name="finger_left" pos="0 0.01 0.06">
     <joint name="finger_left" type="slide" axis="0 1 0" range="0 {}" damping="5"/>
@@ -42,27 +42,34 @@ std::string SceneXml(const ArmDesign& d, const std::string& objects) {
         j.geom.empty() ? R"(<inertial pos="0 0 0" mass="0.2" diaginertia="1e-4 1e-4 1e-4"/>)"
                        : j.geom);
     close += "</body>";
-    actuators += fmt::format(
-        "<position name=\"a{}\" joint=\"{}\" kp=\"{}\" ctrlrange=\"{} {}\"/>\n", i + 1, name,
-        j.kp, j.lower, j.upper);
+    actuators +=
+        fmt::format("<position name=\"a{}\" joint=\"{}\" kp=\"{}\" ctrlrange=\"{} {}\"/>\n", i + 1,
+                    name, j.kp, j.lower, j.upper);
   }
-  // Timestep and solver as LIBERO's robosuite; 25 substeps make one 20 Hz control period.
+  // Timestep as LIBERO's robosuite (25 substeps make one 20 Hz control period). Collision bits:
+  // 1 objects and the table (touch everything), 2 the robot (not itself), 4 fixture frames and
+  // 8 drawers (not each other: the slide joints alone carry the drawers).
   return fmt::format(R"(
 <mujoco model="{name}">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="0.002" integrator="implicit" cone="elliptic" impratio="5"/>
+  <size nconmax="400" njmax="2000"/>
   <visual><global offwidth="224" offheight="224"/><quality shadowsize="1024" offsamples="0"/></visual>
   <default>
     <joint damping="20" armature="0.1"/>
-    <geom contype="1" conaffinity="1" friction="1 0.005 0.0001" solref="0.01 1"/>
-    <default class="finger"><geom type="box" size="0.008 0.01 0.025" rgba="0.2 0.2 0.2 1" friction="2 0.02 0.001" condim="4"/></default>
+    <geom contype="1" conaffinity="15" friction="1 0.005 0.0001"/>
+    <default class="robot">
+      <geom contype="2" conaffinity="1"/>
+      <default class="finger"><geom type="box" size="0.008 0.01 0.025" rgba="0.2 0.2 0.2 1" friction="2 0.02 0.001" condim="4"/></default>
+    </default>
   </default>
   <worldbody>
     <light pos="0 0 2" dir="0 0 -1" directional="true"/>
     <geom name="floor" type="plane" size="2 2 0.1" pos="0 0 -0.8" rgba="0.4 0.4 0.4 1"/>
-    <geom name="table" type="box" size="0.5 0.6 0.4" pos="0 0 -0.4" rgba="0.6 0.45 0.3 1"/>
+    <geom name="table" type="box" size="0.5 0.6 0.4" pos="0 0 -0.4" rgba="0.6 0.45 0.3 1" contype="0" conaffinity="0"/>
+    <geom name="table_top" type="plane" size="0.5 0.6 0.01" rgba="0 0 0 0"/>
     {camera}
-    <body name="base" pos="{bx} {by} {bz}">
+    <body name="base" pos="{bx} {by} {bz}" childclass="robot">
       {base}
       {chain}{gripper}{close}
     </body>

@@ -1,0 +1,92 @@
+#include "sim_clients/mujoco_arm/expert_episode.h"
+
+#include <cmath>
+
+#include "sim_clients/mujoco_arm/suites.h"
+
+namespace anyact::sim::arm {
+namespace {
+
+void Settle(ArmScene* scene) {
+  for (int i = 0; i < kSettleSteps; ++i) {
+    (void)scene->robot().Step(scene->robot().NoOp());
+  }
+}
+
+}  // namespace
+
+EpisodeResult RunExpertEpisode(ArmScene* scene, int index, const ExpertParams& params) {
+  scene->Reset(index);
+  const int limit = StepLimit(scene->task().suite, scene->robot().design().control_rate_hz);
+  EpisodeResult r;
+  Settle(scene);
+  r.steps = kSettleSteps;
+  ScriptedExpert expert(scene, params);
+  while (r.steps < limit && !scene->Success()) {
+    Action a = expert.Act();
+    std::vector<double> sent;
+    if (!scene->robot().Step(a, &sent).ok()) break;  // an expert bug: stop, count as failure
+    r.actions.push_back(sent);
+    ++r.steps;
+  }
+  r.success = scene->Success();
+  r.final_hash = scene->StateHash();
+  return r;
+}
+
+bool IsNoOp(const Action& a, const Action* previous_kept) {
+  double norm = 0;
+  for (size_t i = 0; i + 1 < a.size(); ++i) norm += a[i] * a[i];
+  if (std::sqrt(norm) >= 1e-4) return false;
+  return previous_kept == nullptr || a.back() == previous_kept->back();
+}
+
+std::vector<Action> DropNoOps(const std::vector<Action>& actions) {
+  std::vector<Action> kept;
+  for (const Action& a : actions) {
+    if (!IsNoOp(a, kept.empty() ? nullptr : &kept.back())) kept.push_back(a);
+  }
+  return kept;
+}
+
+learning::Demo ReplayAndRecord(ArmScene* scene, int index, const std::vector<Action>& actions,
+                               OffscreenRenderer* renderer) {
+  ArmRobot& robot = scene->robot();
+  const ArmDesign& design = robot.design();
+  scene->Reset(index);
+  Settle(scene);
+  learning::Demo d;
+  d.instruction = scene->task().instruction;
+  d.embodiment = design.name;
+  d.control_rate_hz = static_cast<float>(design.control_rate_hz);
+  d.camera = design.camera;
+  d.action_dim = robot.action_dim();
+  d.proprio_dim = 8;
+  d.attributes = {{"suite", scene->task().suite},
+                  {"task_id", std::to_string(scene->task().id)},
+                  {"task", scene->task().name},
+                  {"init_index", std::to_string(index)},
+                  {"actions_used", design.actions_recorded ? "true" : "false"},
+                  {"pretraining", design.pretraining ? "true" : "false"}};
+  std::vector<uint8_t> rgb;
+  for (const Action& a : actions) {
+    if (renderer) {
+      renderer->Render(robot.model(), robot.data(), design.camera, &rgb);
+      d.frames.insert(d.frames.end(), rgb.begin(), rgb.end());
+    }
+    const std::vector<float> proprio = robot.Proprio();
+    d.proprio.insert(d.proprio.end(), proprio.begin(), proprio.end());
+    for (double v : a) d.actions.push_back(static_cast<float>(v));
+    ++d.num_steps;
+    (void)robot.Step(a);
+    if (scene->Success()) break;
+  }
+  if (renderer) {
+    d.height = renderer->height();
+    d.width = renderer->width();
+  }
+  d.success = scene->Success();
+  return d;
+}
+
+}  // namespace anyact::sim::arm

@@ -1,0 +1,306 @@
+#include "sim_clients/mujoco_arm/scripted_expert.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/log.h"
+#include "sim_clients/mujoco_arm/scene_xml.h"
+
+namespace anyact::sim::arm {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kWaypointTimeout = 4.0;  // seconds before a waypoint is given up
+
+// Only the bowl grasps the same at any yaw (a ring of walls); the rest collide as boxes.
+bool YawFree(const SceneObject& o) { return o.kind == ObjectKind::kBowl; }
+
+double Top(const ArmScene& scene, const SceneObject& o) {
+  if (!IsMovable(o.kind)) {
+    switch (o.kind) {
+      case ObjectKind::kStove:
+        return 0.035;
+      case ObjectKind::kRack:
+      case ObjectKind::kCaddy:
+        return 2 * o.half[2];
+      default:
+        return 0;  // the cabinet: never carried over
+    }
+  }
+  const double z = scene.BodyPosition(scene.Body(o.name))[2];
+  return z - OriginAboveBottom(o) + ObjectHeight(o);
+}
+
+}  // namespace
+
+ScriptedExpert::ScriptedExpert(ArmScene* scene, const ExpertParams& params)
+    : scene_(scene), params_(params) {
+  Reset();
+}
+
+void ScriptedExpert::Reset() {
+  queue_.clear();
+  skill_ = phase_ = retries_ = 0;
+  steps_on_waypoint_ = held_steps_ = 0;
+  planned_ = false;
+  last_yaw_ = YawOf(scene_->robot().GripperPose());
+}
+
+void ScriptedExpert::Go(const std::array<double, 3>& p, double yaw, double grip, double speed,
+                        double tolerance, double hold) {
+  queue_.push_back({p, yaw, grip, speed, tolerance, hold});
+  last_yaw_ = yaw;
+}
+
+void ScriptedExpert::NextSkill() {
+  ++skill_;
+  phase_ = retries_ = 0;
+}
+
+double ScriptedExpert::CarryHeight(const std::string& held, double hang) const {
+  double top = 0;
+  for (const TaskObject& t : scene_->task().objects) {
+    if (t.object.name != held) top = std::max(top, Top(*scene_, t.object));
+  }
+  return top + hang + 0.03;
+}
+
+void ScriptedExpert::PlanPickPlace(const Skill& s) {
+  const SceneObject& o = scene_->Object(s.object);
+  const int body = scene_->Body(s.object);
+  const auto p = scene_->BodyPosition(body);
+  const Pose3 now = scene_->robot().GripperPose();
+  const double bottom = p[2] - OriginAboveBottom(o), height = ObjectHeight(o);
+  const double f = params_.fast_speed, sl = params_.slow_speed;
+  if (phase_ == 0) {
+    const double yaw = YawFree(o) ? 0.0 : scene_->BodyYaw(body) + GraspYaw(o);
+    grasp_offset_ = std::max(0.012, height - 0.035);
+    const double grasp_z = bottom + grasp_offset_;
+    const double hover = std::max(grasp_z + 0.08, bottom + height + 0.05);
+    start_z_ = p[2];
+    yaw_offset_ = yaw - scene_->BodyYaw(body);
+    // Open at the current height first (a retry may start holding nothing).
+    Go({now.position[0], now.position[1], std::max(now.position[2], hover)}, last_yaw_, -1, sl,
+       0.02, 0.2);
+    Go({p[0], p[1], hover}, yaw, -1, f, 0.01);
+    Go({p[0], p[1], grasp_z}, yaw, -1, sl, 0.004);
+    Go({p[0], p[1], grasp_z}, yaw, 1, sl, 0.01, 0.5);
+    Go({p[0], p[1], std::max(hover, CarryHeight(s.object, grasp_offset_))}, yaw, 1, sl, 0.01);
+    return;
+  }
+  // Phase 1: carry to the target and let go just above its surface (or drop into a tight box).
+  double x, y, surface;
+  bool drop = false;
+  if (scene_->IsObject(s.target)) {
+    const SceneObject& t = scene_->Object(s.target);
+    const auto q = scene_->BodyPosition(scene_->Body(s.target));
+    x = q[0], y = q[1];
+    const double t_bottom = q[2] - OriginAboveBottom(t);
+    surface = t.kind == ObjectKind::kBowl ? t_bottom + 0.006 : t_bottom + ObjectHeight(t);
+  } else {
+    const int site = scene_->Site(s.target);
+    const auto c = scene_->SitePosition(site);
+    const auto size = scene_->SiteSize(site);
+    x = c[0], y = c[1];
+    // A container's floor is the bottom of its region box; a surface is its top face.
+    const bool container = s.target.find("contain") != std::string::npos ||
+                           (s.target.find("cabinet") != std::string::npos &&
+                            s.target.find("_top_side") == std::string::npos);
+    surface = container ? c[2] - size[2] : c[2] + size[2];
+    drop = container && std::min(size[0], size[1]) < 0.06;
+    if (drop) surface = c[2] + size[2] + 0.005;  // fingertips clear the rim
+  }
+  x += s.dx, y += s.dy;
+  const double release = drop ? surface + 0.012 : surface + 0.012 + grasp_offset_;
+  const double yaw = YawFree(o) || o.kind != ObjectKind::kBox ? YawOf(now) : yaw_offset_;
+  const double carry =
+      std::max({now.position[2], release + 0.05, CarryHeight(s.object, grasp_offset_)});
+  Go({now.position[0], now.position[1], carry}, yaw, 1, sl, 0.015);
+  Go({x, y, carry}, yaw, 1, f, 0.01);
+  Go({x, y, release}, yaw, 1, sl, 0.005);
+  Go({x, y, release}, yaw, -1, sl, 0.01, 0.4);
+  Go({x, y, release + 0.08}, yaw, -1, sl, 0.02);
+}
+
+void ScriptedExpert::PlanDrawer(const Skill& s, bool open) {
+  // The drawer body's origin is at its tray's centre line; its front faces -x (cabinet yaw 0).
+  const int body = scene_->Body(s.object);
+  const auto d = scene_->BodyPosition(body);
+  const double front = d[0] - kCabinetHalfDepth;
+  const double bar = front - kHandleStandoff;
+  const double handle_z = d[2] + kHandleHeight;
+  const double hover = 3 * kDrawerPitch + 0.06;  // above the cabinet
+  const Pose3 now = scene_->robot().GripperPose();
+  const double sl = params_.slow_speed, w = params_.work_speed;
+  Go({now.position[0], now.position[1], std::max(now.position[2], 0.12)}, 0, 1, sl, 0.02, 0.3);
+  if (open) {
+    // Hook: closed fingers down into the gap between the front and the bar, then pull.
+    const double gap = front - (kHandleStandoff - 0.006) / 2;
+    const double z = handle_z - 0.012;
+    Go({gap, d[1], hover}, 0, 1, params_.fast_speed, 0.008);
+    Go({gap, d[1], z}, 0, 1, sl, 0.004);
+    Go({gap + kDrawerOpen - 0.01, d[1], z}, 0, 1, w, 0.006);
+    Go({gap + kDrawerOpen - 0.01, d[1], handle_z + 0.1}, 0, 1, sl, 0.02);
+  } else {
+    // Push the bar from the robot's side until the slide passes 0 (LIBERO's "closed").
+    const int joint = scene_->Joint(s.object + "_slide");
+    const double q = scene_->robot().data()->qpos[scene_->robot().model()->jnt_qposadr[joint]];
+    const double x = bar - 0.006 - 0.014;
+    const double z = handle_z - 0.01;
+    Go({x, d[1], handle_z + 0.06}, 0, 1, params_.fast_speed, 0.008);
+    Go({x, d[1], z}, 0, 1, sl, 0.005);
+    Go({x - q + 0.012, d[1], z}, 0, 1, w, 0.006);
+    Go({x - q - 0.03, d[1], z}, 0, 1, sl, 0.01);
+    Go({x - q - 0.03, d[1], handle_z + 0.08}, 0, 1, sl, 0.02);
+  }
+}
+
+void ScriptedExpert::PlanStove(const Skill& s) {
+  const int knob = scene_->Body(s.object + "_knob_body");
+  const auto k = scene_->BodyPosition(knob);
+  const int joint = scene_->Joint(s.object + "_knob");
+  const double q = scene_->robot().data()->qpos[scene_->robot().model()->jnt_qposadr[joint]];
+  const double r = 0.027, lag = 0.6;  // push point radius; finger angle behind the lever
+  const double z = k[2] + 0.006;
+  const Pose3 now = scene_->robot().GripperPose();
+  const double sl = params_.slow_speed;
+  auto at = [&](double angle) {
+    return std::array<double, 3>{k[0] + r * std::cos(angle), k[1] + r * std::sin(angle), z};
+  };
+  Go({now.position[0], now.position[1], std::max(now.position[2], 0.12)}, kPi / 2, 1, sl, 0.02,
+     0.3);
+  const double start = kPi + q - lag;
+  auto above = at(start);
+  above[2] = z + 0.06;
+  Go(above, kPi / 2, 1, params_.fast_speed, 0.008);
+  Go(at(start), kPi / 2, 1, sl, 0.004);
+  // Sweep round the knob's axis: the lever ends near 1.1 rad, past LIBERO's 0.5.
+  for (double a = start + 0.15; a <= kPi + 1.1 - lag + 1e-9; a += 0.15) {
+    Go(at(a), kPi / 2, 1, params_.work_speed, 0.005);
+  }
+  auto up = at(kPi + 1.1 - lag);
+  up[2] = z + 0.08;
+  Go(up, kPi / 2, 1, sl, 0.02);
+}
+
+void ScriptedExpert::PlanPush(const Skill& s) {
+  const SceneObject& o = scene_->Object(s.object);
+  const auto p = scene_->BodyPosition(scene_->Body(s.object));
+  const auto t = scene_->SitePosition(scene_->Site(s.target));
+  double u[2] = {t[0] - p[0], t[1] - p[1]};
+  const double dist = std::hypot(u[0], u[1]);
+  u[0] /= dist, u[1] /= dist;
+  const double back = o.half[0] + 0.02;  // finger centre behind the object's centre
+  const double yaw = std::atan2(u[1], u[0]);
+  const double z = kTableTop + 0.006;
+  const Pose3 now = scene_->robot().GripperPose();
+  const double sl = params_.slow_speed;
+  Go({now.position[0], now.position[1], std::max(now.position[2], 0.1)}, yaw, 1, sl, 0.02, 0.3);
+  Go({p[0] - u[0] * back, p[1] - u[1] * back, 0.08}, yaw, 1, params_.fast_speed, 0.008);
+  Go({p[0] - u[0] * back, p[1] - u[1] * back, z}, yaw, 1, sl, 0.005);
+  // Push the object's centre 1 cm past the region's centre.
+  const double end = dist + 0.01 - back;
+  Go({p[0] + u[0] * end, p[1] + u[1] * end, z}, yaw, 1, params_.work_speed, 0.006);
+  Go({p[0] + u[0] * (end - 0.03), p[1] + u[1] * (end - 0.03), z}, yaw, 1, sl, 0.01);
+  Go({p[0] + u[0] * (end - 0.03), p[1] + u[1] * (end - 0.03), 0.1}, yaw, 1, sl, 0.02);
+}
+
+bool ScriptedExpert::PhaseWorked(const Skill& s) {
+  switch (s.kind) {
+    case Skill::kPickPlace:
+      if (phase_ == 0) {
+        const double z = scene_->BodyPosition(scene_->Body(s.object))[2];
+        return z > start_z_ + 0.03 && scene_->robot().GripperOpening() > 0.004;
+      }
+      return true;
+    case Skill::kOpenDrawer:
+      return scene_->Holds({Predicate::kOpen, s.object});
+    case Skill::kCloseDrawer:
+      return scene_->Holds({Predicate::kClose, s.object});
+    case Skill::kTurnOnStove:
+      return scene_->Holds({Predicate::kTurnOn, s.object});
+    case Skill::kPush:
+      return scene_->Holds({Predicate::kOn, s.object, s.target});
+  }
+  return true;
+}
+
+void ScriptedExpert::PlanPhase() {
+  const Skill& s = scene_->task().plan[skill_];
+  const int phases = s.kind == Skill::kPickPlace ? 2 : 1;
+  if (phase_ >= phases) {
+    NextSkill();
+    return;
+  }
+  switch (s.kind) {
+    case Skill::kPickPlace:
+      PlanPickPlace(s);
+      break;
+    case Skill::kOpenDrawer:
+      PlanDrawer(s, true);
+      break;
+    case Skill::kCloseDrawer:
+      PlanDrawer(s, false);
+      break;
+    case Skill::kTurnOnStove:
+      PlanStove(s);
+      break;
+    case Skill::kPush:
+      PlanPush(s);
+      break;
+  }
+  planned_ = true;
+}
+
+std::vector<double> ScriptedExpert::Act() {
+  ArmRobot& robot = scene_->robot();
+  while (queue_.empty() && !done()) {
+    if (planned_) {
+      planned_ = false;
+      const Skill& s = scene_->task().plan[skill_];
+      const bool worked = PhaseWorked(s);
+      core::LogDebug("expert: skill {} phase {} {} (retry {})", skill_, phase_,
+                     worked ? "worked" : "failed", retries_);
+      if (worked) {
+        ++phase_;
+        retries_ = 0;
+      } else if (++retries_ > params_.max_retries) {
+        NextSkill();  // give up; the episode's success check has the last word
+        continue;
+      }
+    }
+    if (done()) break;
+    PlanPhase();
+  }
+  if (done()) return robot.NoOp();
+  const double dt = 1.0 / robot.design().control_rate_hz;
+  const Pose3 pose = robot.GripperPose();
+  // Advance past reached waypoints (holding where asked), or ones that take too long.
+  while (!queue_.empty()) {
+    const Waypoint& w = queue_.front();
+    double err = 0;
+    for (int i = 0; i < 3; ++i) err += std::pow(w.position[i] - pose.position[i], 2);
+    double yaw_err = std::remainder(w.yaw - YawOf(pose), kPi);
+    const bool reached = std::sqrt(err) < w.tolerance && std::abs(yaw_err) < 0.08;
+    if (reached && held_steps_ * dt >= w.hold) {
+      core::LogDebug("expert: reached {:.3f} {:.3f} {:.3f} grip {}", w.position[0], w.position[1],
+                     w.position[2], w.grip);
+      queue_.pop_front();
+      steps_on_waypoint_ = held_steps_ = 0;
+      continue;
+    }
+    if (reached) ++held_steps_;
+    if (++steps_on_waypoint_ * dt > kWaypointTimeout + w.hold) {
+      core::LogDebug("expert: gave up on {:.3f} {:.3f} {:.3f} at {:.3f} {:.3f} {:.3f}",
+                     w.position[0], w.position[1], w.position[2], pose.position[0],
+                     pose.position[1], pose.position[2]);
+      queue_.pop_front();
+      steps_on_waypoint_ = held_steps_ = 0;
+      continue;
+    }
+    return robot.ActionToward(w.position, w.yaw, w.grip, w.speed * dt);
+  }
+  return Act();  // the phase ended: check it and plan the next
+}
+
+}  // namespace anyact::sim::arm

@@ -1,0 +1,62 @@
+#pragma once
+// The scripted expert: follows the task's plan with privileged state (object poses, joint
+// positions), as waypoints the embodiment reaches through its own action space. Each skill
+// re-reads the scene when it starts a phase, checks its effect, and retries a failed grasp,
+// pull, push or turn a few times.
+
+#include <array>
+#include <deque>
+#include <vector>
+
+#include "sim_clients/mujoco_arm/arm_scene.h"
+
+namespace anyact::sim::arm {
+
+struct ExpertParams {
+  double fast_speed = 0.35;  // metres per second in free space
+  double slow_speed = 0.10;  // near objects
+  double work_speed = 0.07;  // pulling, pushing, turning
+  int max_retries = 2;       // per skill
+};
+
+class ScriptedExpert {
+ public:
+  explicit ScriptedExpert(ArmScene* scene, const ExpertParams& params = {});
+  void Reset();  // back to the start of the plan (after the scene's Reset)
+  std::vector<double> Act();  // the next action; no-ops once the plan is done
+  bool done() const { return skill_ >= static_cast<int>(scene_->task().plan.size()); }
+
+ private:
+  struct Waypoint {
+    std::array<double, 3> position;
+    double yaw = 0;
+    double grip = -1;
+    double speed = 0.1;       // metres per second
+    double tolerance = 0.006;  // metres
+    double hold = 0;          // seconds to stay once reached (gripper motion)
+  };
+  void PlanPhase();  // fills queue_ for the current skill and phase, or moves to the next skill
+  void PlanPickPlace(const Skill& s);
+  void PlanDrawer(const Skill& s, bool open);
+  void PlanStove(const Skill& s);
+  void PlanPush(const Skill& s);
+  // Whether the phase just finished did what it should; false starts it again.
+  bool PhaseWorked(const Skill& s);
+  void NextSkill();
+  void Go(const std::array<double, 3>& p, double yaw, double grip, double speed,
+          double tolerance = 0.006, double hold = 0);
+  double CarryHeight(const std::string& held, double hang) const;
+
+  ArmScene* scene_;
+  ExpertParams params_;
+  std::deque<Waypoint> queue_;
+  int skill_ = 0, phase_ = 0, retries_ = 0;
+  bool planned_ = false;  // queue_ holds the current phase's waypoints
+  int steps_on_waypoint_ = 0, held_steps_ = 0;
+  double start_z_ = 0;  // of the object being picked
+  double grasp_offset_ = 0;  // grip site above the held object's bottom
+  double yaw_offset_ = 0;    // gripper yaw minus the held object's yaw
+  double last_yaw_ = 0;
+};
+
+}  // namespace anyact::sim::arm
