@@ -76,6 +76,7 @@ void RegisterEval(CLI::App& app) {
   sub->add_option("--limit", o->limit, "only the first N episodes (0: all)");
   sub->add_option("--seed", o->seed, "seed of the random agent")->capture_default_str();
   SetAction(sub, [o] { return Run(*o); });
+  RegisterEvalArm(eval);
 }
 
 }  // namespace anyact::tools

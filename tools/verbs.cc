@@ -1,5 +1,6 @@
 #include "tools/verbs.h"
 
+#include <fstream>
 #include <map>
 
 namespace anyact::tools {
@@ -28,6 +29,14 @@ int RunSelected(CLI::App& app) {
     return 2;
   }
   return action();
+}
+
+std::vector<std::string> CommandLine() {
+  std::ifstream in("/proc/self/cmdline", std::ios::binary);
+  std::vector<std::string> args;
+  std::string arg;
+  while (std::getline(in, arg, '\0')) args.push_back(arg);
+  return args;
 }
 
 }  // namespace anyact::tools

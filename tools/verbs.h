@@ -3,6 +3,8 @@
 // runs the one the user chose, after logging is set up.
 
 #include <functional>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -15,7 +17,12 @@ void RegisterSimArm(CLI::App* sim);
 void RegisterDatagen(CLI::App& app);
 void RegisterDatagenNav(CLI::App* datagen);
 void RegisterEval(CLI::App& app);
+void RegisterEvalArm(CLI::App* eval);
 void RegisterTrainLam(CLI::App& app);
+
+// The program's own command line (from /proc/self/cmdline), for verbs that re-run themselves
+// as workers.
+std::vector<std::string> CommandLine();
 
 // Records the action of a parsed subcommand.
 void SetAction(CLI::App* sub, std::function<int()> action);

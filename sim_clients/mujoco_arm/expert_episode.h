@@ -18,7 +18,7 @@ using Action = std::vector<double>;
 
 struct EpisodeResult {
   bool success = false;
-  int steps = 0;        // including the settle steps
+  int steps = 0;  // including the settle steps
   uint64_t final_hash = 0;
   std::vector<Action> actions;  // the expert's, after the settle steps
 };

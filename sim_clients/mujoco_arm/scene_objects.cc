@@ -28,22 +28,24 @@ std::string Visual(const std::string& shape, const std::string& rgba) {
 }
 std::string RoundSolid(double r, double hz, double z, const std::string& rgba, int density) {
   return Visual(fmt::format(R"(type="cylinder" pos="0 0 {}" size="{} {}")", z, r, hz), rgba) +
-         Box(0, 0, z, 0.75 * r, 0.75 * r, hz, rgba, fmt::format(R"(rgba="0 0 0 0" density="{}")", density));
+         Box(0, 0, z, 0.75 * r, 0.75 * r, hz, rgba,
+             fmt::format(R"(rgba="0 0 0 0" density="{}")", density));
 }
 
 std::string Site(const std::string& name, double x, double y, double z, double hx, double hy,
                  double hz) {
-  return fmt::format(R"(<site name="{}" type="box" pos="{} {} {}" size="{} {} {}" rgba="0 1 0 0"/>)",
-                     name, x, y, z, hx, hy, hz);
+  return fmt::format(
+      R"(<site name="{}" type="box" pos="{} {} {}" size="{} {} {}" rgba="0 1 0 0"/>)", name, x, y,
+      z, hx, hy, hz);
 }
 
 // A bowl: a flat base and ten wall segments around it; origin at the bottom centre.
 std::string BowlGeoms(const SceneObject& o) {
   const double r = o.half[0], h = o.half[2], t = 0.004;
-  std::string g = Visual(fmt::format(R"(type="cylinder" pos="0 0 {}" size="{} {}")", t / 2, r - t,
-                                     t / 2),
-                         o.rgba) +
-                  Box(0, 0, t / 2, 0.75 * (r - t), 0.75 * (r - t), t / 2, o.rgba, kHidden);
+  std::string g =
+      Visual(fmt::format(R"(type="cylinder" pos="0 0 {}" size="{} {}")", t / 2, r - t, t / 2),
+             o.rgba) +
+      Box(0, 0, t / 2, 0.75 * (r - t), 0.75 * (r - t), t / 2, o.rgba, kHidden);
   const double seg = kPi * r / 10 * 1.1;  // half-width of a segment, overlapping its neighbours
   for (int k = 0; k < 10; ++k) {
     const double a = 2 * kPi * k / 10;
@@ -82,8 +84,9 @@ std::string Cabinet(const SceneObject& o) {
     const std::string n = o.name + "_" + names[i];
     const double tl = d - 0.012;  // tray half-length
     const double tw = w - 0.012;  // tray half-width
-    g += fmt::format(R"(<body name="{0}" pos="0 0 {1}">\n  <joint name="{0}_slide" type="slide" axis="1 0 0" range="-0.22 0.008" damping="8"/>)",
-                     n, i * kDrawerPitch + 0.004);
+    g += fmt::format(
+        R"(<body name="{0}" pos="0 0 {1}">\n  <joint name="{0}_slide" type="slide" axis="1 0 0" range="-0.22 0.008" damping="8"/>)",
+        n, i * kDrawerPitch + 0.004);
     g += Box(0, 0, 0.003, tl, tw, 0.003, wood, kDrawer) +
          Box(0, tw - 0.003, 0.028, tl, 0.003, 0.025, wood, kDrawer) +
          Box(0, -tw + 0.003, 0.028, tl, 0.003, 0.025, wood, kDrawer) +
@@ -108,13 +111,14 @@ std::string Stove(const SceneObject& o) {
                   Box(0.01, 0, 0.032, 0.06, 0.06, 0.002, "0.6 0.1 0.1 1");
   g += Site(o.name + "_cook_region", 0.01, 0, 0.034 - 0.01, 0.07, 0.07, 0.01);
   // The knob at the front edge; its lever points at the robot and turns on towards -y.
-  g += fmt::format(R"(<body name="{0}_knob_body" pos="-0.085 0.08 0.03">
+  g += fmt::format(
+      R"(<body name="{0}_knob_body" pos="-0.085 0.08 0.03">
   <joint name="{0}_knob" type="hinge" axis="0 0 1" range="-0.3 2.1" damping="0.02" frictionloss="0.01"/>
   <geom type="cylinder" pos="0 0 0.008" size="0.014 0.008" rgba="0.8 0.8 0.8 1"/>
   {1}
 </body>)",
-                   o.name, Box(-kStoveKnobRadius / 2, 0, 0.012, kStoveKnobRadius / 2, 0.005, 0.008,
-                               "0.9 0.9 0.9 1"));
+      o.name,
+      Box(-kStoveKnobRadius / 2, 0, 0.012, kStoveKnobRadius / 2, 0.005, 0.008, "0.9 0.9 0.9 1"));
   return g;
 }
 
@@ -153,9 +157,9 @@ std::string ObjectXml(const SceneObject& o) {
               Box(h[0] + 0.008, 0, 0, 0.008, 0.005, h[2] * 0.6, o.rgba);
       break;
     case ObjectKind::kBasket:
-      geoms = TrayGeoms(h[0], h[1], 2 * h[2], o.rgba) +
-              Site(o.name + "_contain_region", 0, 0, h[2] + 0.003, h[0] - 0.008, h[1] - 0.008,
-                   h[2] - 0.003);
+      geoms = TrayGeoms(h[0], h[1], 2 * h[2], o.rgba) + Site(o.name + "_contain_region", 0, 0,
+                                                             h[2] + 0.003, h[0] - 0.008,
+                                                             h[1] - 0.008, h[2] - 0.003);
       break;
     case ObjectKind::kCabinet:
       geoms = Cabinet(o);
@@ -169,8 +173,7 @@ std::string ObjectXml(const SceneObject& o) {
       break;
     case ObjectKind::kCaddy:
       // Two compartments along x: front (towards the robot, -x) and back.
-      geoms = TrayGeoms(h[0], h[1], 2 * h[2], o.rgba) +
-              Box(0, 0, h[2], 0.003, h[1], h[2], o.rgba) +
+      geoms = TrayGeoms(h[0], h[1], 2 * h[2], o.rgba) + Box(0, 0, h[2], 0.003, h[1], h[2], o.rgba) +
               Site(o.name + "_front_contain_region", -h[0] / 2, 0, h[2] + 0.003, h[0] / 2 - 0.008,
                    h[1] - 0.008, h[2] - 0.003) +
               Site(o.name + "_back_contain_region", h[0] / 2, 0, h[2] + 0.003, h[0] / 2 - 0.008,
@@ -179,8 +182,9 @@ std::string ObjectXml(const SceneObject& o) {
   }
   if (IsMovable(o.kind)) {
     // Parked off the table until an initial state places it (pos is its parking spot).
-    return fmt::format("<body name=\"{0}\" pos=\"{2} {3} {4}\"><freejoint name=\"{0}\"/>{1}</body>\n",
-                       o.name, geoms, o.pos[0], o.pos[1], o.pos[2]);
+    return fmt::format(
+        "<body name=\"{0}\" pos=\"{2} {3} {4}\"><freejoint name=\"{0}\"/>{1}</body>\n", o.name,
+        geoms, o.pos[0], o.pos[1], o.pos[2]);
   }
   return fmt::format("<body name=\"{}\" pos=\"{} {} {}\" euler=\"0 0 {}\">{}</body>\n", o.name,
                      o.pos[0], o.pos[1], o.pos[2], o.yaw, geoms);

@@ -11,8 +11,8 @@ namespace anyact::sim::arm {
 // Names the scene gives the gripper, for controllers and predicates.
 inline constexpr char kGripSite[] = "grip";  // between the fingertips
 inline constexpr char kHandBody[] = "hand";
-inline constexpr double kFingerOpen = 0.05;  // slide of each finger when fully open, metres
-inline constexpr double kTableTop = 0.0;     // z of the table's surface
+inline constexpr double kFingerOpen = 0.045;  // slide of each finger when fully open, metres
+inline constexpr double kTableTop = 0.0;      // z of the table's surface
 
 // `objects` is MJCF inserted into the worldbody (see scene_objects.h).
 std::string SceneXml(const ArmDesign& design, const std::string& objects = "");

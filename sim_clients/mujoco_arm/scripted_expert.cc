@@ -31,6 +31,40 @@ double Top(const ArmScene& scene, const SceneObject& o) {
   return z - OriginAboveBottom(o) + ObjectHeight(o);
 }
 
+// Clearance of a point from everything on the table but `self`: negative inside a footprint.
+double Clearance(const ArmScene& scene, const std::string& self, double x, double y) {
+  double best = 1e9;
+  for (const TaskObject& t : scene.task().objects) {
+    const SceneObject& o = t.object;
+    if (o.name == self) continue;
+    if (IsMovable(o.kind)) {
+      const auto p = scene.BodyPosition(scene.Body(o.name));
+      best = std::min(best, std::hypot(x - p[0], y - p[1]) - FootprintRadius(o));
+    } else {
+      const auto h = FixtureHalfExtent(o);
+      const double dx = std::abs(x - o.pos[0]) - h[0], dy = std::abs(y - o.pos[1]) - h[1];
+      best = std::min(best, dx > 0 || dy > 0 ? std::hypot(std::max(dx, 0.0), std::max(dy, 0.0))
+                                             : std::max(dx, dy));
+    }
+  }
+  return best;
+}
+
+// For an object that grasps the same at any yaw: the yaw whose open fingertips are furthest
+// from their neighbours.
+double ClearestYaw(const ArmScene& scene, const std::string& self, double x, double y) {
+  double best_yaw = 0, best = -1e9;
+  for (int k = 0; k < 4; ++k) {
+    const double yaw = k * kPi / 4;
+    // The fingers lie along the closing axis (sin yaw, -cos yaw), 6 cm out.
+    const double fx = 0.06 * std::sin(yaw), fy = -0.06 * std::cos(yaw);
+    const double c =
+        std::min(Clearance(scene, self, x + fx, y + fy), Clearance(scene, self, x - fx, y - fy));
+    if (c > best + 1e-6) best = c, best_yaw = yaw;
+  }
+  return best_yaw;
+}
+
 }  // namespace
 
 ScriptedExpert::ScriptedExpert(ArmScene* scene, const ExpertParams& params)
@@ -73,7 +107,8 @@ void ScriptedExpert::PlanPickPlace(const Skill& s) {
   const double bottom = p[2] - OriginAboveBottom(o), height = ObjectHeight(o);
   const double f = params_.fast_speed, sl = params_.slow_speed;
   if (phase_ == 0) {
-    const double yaw = YawFree(o) ? 0.0 : scene_->BodyYaw(body) + GraspYaw(o);
+    const double yaw = YawFree(o) ? ClearestYaw(*scene_, s.object, p[0], p[1])
+                                  : scene_->BodyYaw(body) + GraspYaw(o);
     grasp_offset_ = std::max(0.012, height - 0.035);
     const double grasp_z = bottom + grasp_offset_;
     const double hover = std::max(grasp_z + 0.08, bottom + height + 0.05);

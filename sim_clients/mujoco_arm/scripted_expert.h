@@ -22,7 +22,7 @@ struct ExpertParams {
 class ScriptedExpert {
  public:
   explicit ScriptedExpert(ArmScene* scene, const ExpertParams& params = {});
-  void Reset();  // back to the start of the plan (after the scene's Reset)
+  void Reset();               // back to the start of the plan (after the scene's Reset)
   std::vector<double> Act();  // the next action; no-ops once the plan is done
   bool done() const { return skill_ >= static_cast<int>(scene_->task().plan.size()); }
 
@@ -31,9 +31,9 @@ class ScriptedExpert {
     std::array<double, 3> position;
     double yaw = 0;
     double grip = -1;
-    double speed = 0.1;       // metres per second
+    double speed = 0.1;        // metres per second
     double tolerance = 0.006;  // metres
-    double hold = 0;          // seconds to stay once reached (gripper motion)
+    double hold = 0;           // seconds to stay once reached (gripper motion)
   };
   void PlanPhase();  // fills queue_ for the current skill and phase, or moves to the next skill
   void PlanPickPlace(const Skill& s);
@@ -53,7 +53,7 @@ class ScriptedExpert {
   int skill_ = 0, phase_ = 0, retries_ = 0;
   bool planned_ = false;  // queue_ holds the current phase's waypoints
   int steps_on_waypoint_ = 0, held_steps_ = 0;
-  double start_z_ = 0;  // of the object being picked
+  double start_z_ = 0;       // of the object being picked
   double grasp_offset_ = 0;  // grip site above the held object's bottom
   double yaw_offset_ = 0;    // gripper yaw minus the held object's yaw
   double last_yaw_ = 0;

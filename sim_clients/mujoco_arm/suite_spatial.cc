@@ -43,8 +43,7 @@ std::vector<TaskSpec> SpatialSuite() {
     t.suite = "spatial";
     t.id = i;
     t.name = std::string("pick_up_the_black_bowl_") + v.name + "_and_place_it_on_the_plate";
-    t.instruction =
-        std::string("pick up the black bowl ") + v.where + " and place it on the plate";
+    t.instruction = std::string("pick up the black bowl ") + v.where + " and place it on the plate";
     // Supports first: the placement sampler puts objects in this order.
     t.objects = {Cabinet(0.1, 0.2),
                  Stove(0.05, -0.22),

@@ -22,7 +22,8 @@ const std::vector<TaskSpec>& Suite(const std::string& name, const std::string& k
   };
   const auto it = suites.find(name);
   if (it == suites.end()) {
-    throw core::ConfigError("arm suites", key, name, "not a suite; known: spatial, object, goal, long");
+    throw core::ConfigError("arm suites", key, name,
+                            "not a suite; known: spatial, object, goal, long");
   }
   return it->second;
 }
@@ -45,8 +46,7 @@ int MaxSteps20Hz(const std::string& suite) {
 }
 
 int StepLimit(const std::string& suite, double control_rate_hz) {
-  return static_cast<int>(std::lround(MaxSteps20Hz(suite) * control_rate_hz / 20.0)) +
-         kSettleSteps;
+  return static_cast<int>(std::lround(MaxSteps20Hz(suite) * control_rate_hz / 20.0)) + kSettleSteps;
 }
 
 }  // namespace anyact::sim::arm

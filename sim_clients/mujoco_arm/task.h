@@ -14,7 +14,7 @@ namespace anyact::sim::arm {
 // another object, or inside a region site (a drawer, the basket).
 struct Placement {
   enum Kind { kTable, kOnObject, kInRegion } kind = kTable;
-  std::string ref;  // object (kOnObject) or site (kInRegion)
+  std::string ref;                        // object (kOnObject) or site (kInRegion)
   double x0 = 0, x1 = 0, y0 = 0, y1 = 0;  // kTable: metres, table frame; else a jitter box
   double yaw0 = 0, yaw1 = 0;
 };

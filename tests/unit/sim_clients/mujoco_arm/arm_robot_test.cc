@@ -35,7 +35,7 @@ TEST_P(ArmRobotTest, HomesAtItsHomePosePointingDown) {
   const Pose3 home = robot.GripperPose();
   EXPECT_LT(Distance(home.position, design().home_position), 0.005);
   EXPECT_LT(Tilt(home), 0.02);
-  EXPECT_GT(robot.GripperOpening(), 0.09);
+  EXPECT_GT(robot.GripperOpening(), 0.085);
   // The home pose holds: 20 no-op steps move the gripper by less than 5 mm.
   for (int i = 0; i < 20; ++i) ASSERT_TRUE(robot.Step(robot.NoOp()).ok());
   EXPECT_LT(Distance(robot.GripperPose().position, home.position), 0.005);
@@ -67,7 +67,7 @@ TEST_P(ArmRobotTest, GripperClosesAndOpens) {
   for (int i = 0; i < 10; ++i) ASSERT_TRUE(robot.Step(close).ok());
   EXPECT_LT(robot.GripperOpening(), 0.005);
   for (int i = 0; i < 10; ++i) ASSERT_TRUE(robot.Step(robot.NoOp()).ok());
-  EXPECT_GT(robot.GripperOpening(), 0.09);
+  EXPECT_GT(robot.GripperOpening(), 0.085);
 }
 
 TEST_P(ArmRobotTest, OutOfRangeIsClippedAndBadActionsAreRefused) {

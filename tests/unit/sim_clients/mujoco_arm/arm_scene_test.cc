@@ -25,11 +25,12 @@ TEST_P(SuiteTest, ObjectsRestWhereTheyArePlacedAndTheGoalDoesNotHoldYet) {
       for (const TaskObject& t : task.objects) {
         before.push_back(scene.BodyPosition(scene.Body(t.object.name)));
       }
-      for (int i = 0; i < kSettleSteps; ++i) ASSERT_TRUE(scene.robot().Step(scene.robot().NoOp()).ok());
+      for (int i = 0; i < kSettleSteps; ++i)
+        ASSERT_TRUE(scene.robot().Step(scene.robot().NoOp()).ok());
       for (size_t k = 0; k < task.objects.size(); ++k) {
         const auto after = scene.BodyPosition(scene.Body(task.objects[k].object.name));
-        const double moved = std::hypot(after[0] - before[k][0], after[1] - before[k][1],
-                                        after[2] - before[k][2]);
+        const double moved =
+            std::hypot(after[0] - before[k][0], after[1] - before[k][1], after[2] - before[k][2]);
         EXPECT_LT(moved, 0.01) << task.name << " init " << index << ": "
                                << task.objects[k].object.name << " moved while settling";
       }

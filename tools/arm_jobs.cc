@@ -1,0 +1,83 @@
+#include "tools/arm_jobs.h"
+
+#include <cstdio>
+
+#include "core/error.h"
+#include "core/subprocess.h"
+#include "sim_clients/mujoco_arm/arm_design.h"
+#include "sim_clients/mujoco_arm/suites.h"
+#include "tools/verbs.h"
+
+namespace anyact::tools {
+
+namespace arm = anyact::sim::arm;
+
+void AddArmJobOptions(CLI::App* sub, ArmJobOptions* o) {
+  sub->add_option("--embodiment", o->embodiments, "arm7, arm6, arm5, hand, or all")
+      ->capture_default_str();
+  sub->add_option("--suite", o->suites, "spatial, object, goal, long, or all")
+      ->capture_default_str();
+  sub->add_option("--task", o->tasks, "tasks in the suite (default: all ten)");
+  sub->add_option("--inits", o->inits, "initial states 0..N-1 of each task")->capture_default_str();
+  sub->add_option("--workers", o->workers, "worker processes")->capture_default_str();
+  sub->add_option("--shard", o->shard, "k/n: run every n-th job from k (set for workers)");
+}
+
+std::vector<ArmJob> ListArmJobs(const ArmJobOptions& o) {
+  std::vector<std::string> embodiments = o.embodiments, suites = o.suites;
+  if (embodiments == std::vector<std::string>{"all"}) {
+    embodiments.clear();
+    for (const arm::ArmDesign& d : arm::ArmDesigns()) embodiments.push_back(d.name);
+  }
+  if (suites == std::vector<std::string>{"all"}) suites = arm::SuiteNames();
+  if (o.inits < 1 || o.inits > arm::kInitialStatesPerTask) {
+    throw core::ConfigError("arm jobs", "--inits", std::to_string(o.inits), "must be in 1..50");
+  }
+  if (o.workers < 1 || o.workers > 64) {
+    throw core::ConfigError("arm jobs", "--workers", std::to_string(o.workers),
+                            "must be in 1..64");
+  }
+  std::vector<ArmJob> jobs;
+  for (const std::string& e : embodiments) {
+    arm::ArmDesignByName(e);  // throws for an unknown name
+    for (const std::string& s : suites) {
+      std::vector<int> tasks = o.tasks;
+      if (tasks.empty()) {
+        for (size_t t = 0; t < arm::Suite(s).size(); ++t) tasks.push_back(static_cast<int>(t));
+      }
+      for (int t : tasks) {
+        arm::Task(s, t);  // throws for a task out of range
+        for (int i = 0; i < o.inits; ++i) jobs.push_back({e, s, t, i});
+      }
+    }
+  }
+  return jobs;
+}
+
+std::vector<ArmJob> ShardJobs(const std::vector<ArmJob>& jobs, const std::string& shard) {
+  if (shard.empty()) return jobs;
+  int k = -1, n = 0;
+  if (std::sscanf(shard.c_str(), "%d/%d", &k, &n) != 2 || n < 1 || k < 0 || k >= n) {
+    throw core::ConfigError("arm jobs", "--shard", shard, "must be k/n with 0 <= k < n");
+  }
+  std::vector<ArmJob> mine;
+  for (size_t i = k; i < jobs.size(); i += n) mine.push_back(jobs[i]);
+  return mine;
+}
+
+bool RunShards(int workers, const std::string& out_prefix) {
+  std::vector<std::string> args = CommandLine();
+  args[0] = core::SelfExecutable();
+  std::vector<core::Subprocess> children;
+  for (int k = 0; k < workers; ++k) {
+    std::vector<std::string> a = args;
+    a.push_back("--shard");
+    a.push_back(std::to_string(k) + "/" + std::to_string(workers));
+    children.push_back(core::Subprocess::Start(a, out_prefix + "." + std::to_string(k)));
+  }
+  bool ok = true;
+  for (auto& c : children) ok &= c.Wait(std::chrono::hours(24)) == 0;
+  return ok;
+}
+
+}  // namespace anyact::tools

@@ -1,0 +1,36 @@
+#pragma once
+// The arm verbs' work lists: (embodiment, suite, task, initial state) jobs, split across worker
+// processes (`--shard k/n` re-runs the same verb on every n-th job), so both cores are used.
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace anyact::tools {
+
+struct ArmJob {
+  std::string embodiment, suite;
+  int task = 0, init = 0;
+};
+
+struct ArmJobOptions {
+  std::vector<std::string> embodiments{"arm7"};  // or "all"
+  std::vector<std::string> suites{"spatial"};     // or "all"
+  std::vector<int> tasks;                         // empty: all ten
+  int inits = 50;                                 // initial states 0..inits-1 of each task
+  int workers = 2;
+  std::string shard;  // "k/n": this process does jobs k, k+n, ... (set by the parent)
+};
+
+void AddArmJobOptions(CLI::App* sub, ArmJobOptions* o);
+// All jobs, in a fixed order (embodiment, suite, task, init). Throws ConfigError for bad names.
+std::vector<ArmJob> ListArmJobs(const ArmJobOptions& o);
+// The jobs of this process's shard (all of them when there is no shard).
+std::vector<ArmJob> ShardJobs(const std::vector<ArmJob>& jobs, const std::string& shard);
+
+// Re-runs this program's command line once per worker with `--shard k/n` appended, each
+// worker's stdout to out_prefix + ".k"; waits for all. Returns false if any worker failed.
+bool RunShards(int workers, const std::string& out_prefix);
+
+}  // namespace anyact::tools
