@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   anyact::tools::RegisterSim(app);
   anyact::tools::RegisterDatagen(app);
   anyact::tools::RegisterEval(app);
+  anyact::tools::RegisterTrainLam(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -28,12 +28,20 @@ VectorQuantizerImpl::VectorQuantizerImpl(const VectorQuantizerOptions& options)
   usage_ = register_buffer("usage", torch::zeros({options_.num_codes}, torch::kInt64));
   idle_batches_ =
       register_buffer("idle_batches", torch::zeros({options_.num_codes}, torch::kInt64));
+  initialized_ = register_buffer("initialized",
+                                 torch::full({}, options_.init_from_data ? 0 : 1, torch::kInt64));
 }
 
 VqOutput VectorQuantizerImpl::forward(const torch::Tensor& z) {
   TORCH_CHECK(z.dim() >= 1 && z.size(-1) == options_.code_dim, "vector quantizer: last dim of z ",
               z.sizes(), " is not code_dim ", options_.code_dim);
   const torch::Tensor flat = z.reshape({-1, options_.code_dim});
+  if (is_training() && !frozen_ && initialized_.item<int64_t>() == 0 && flat.size(0) > 0) {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor pick = torch::randint(flat.size(0), {options_.num_codes}, torch::kInt64);
+    codebook_.copy_(flat.detach().index_select(0, pick).to(codebook_.dtype()));
+    initialized_.fill_(1);
+  }
   // Squared distances ||z||^2 - 2 z.e + ||e||^2, without building an N x K x D tensor.
   torch::Tensor indices;
   {

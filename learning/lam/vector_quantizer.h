@@ -20,6 +20,9 @@ struct VectorQuantizerOptions {
   // A code chosen by no token in this many consecutive training batches is re-initialised from a
   // random encoder output of the batch (0 disables restarts).
   int64_t dead_after_batches = 50;
+  // The first training batch sets the codebook to random encoder outputs, so no code starts far
+  // from the data (a common cause of early collapse onto one code).
+  bool init_from_data = true;
   void Validate() const;  // throws core::ConfigError naming the key and value
 };
 
@@ -36,7 +39,8 @@ class VectorQuantizerImpl : public torch::nn::Module {
   explicit VectorQuantizerImpl(const VectorQuantizerOptions& options = {});
 
   // In training mode (and not frozen) also counts usage and restarts dead codes, after the
-  // batch has been quantised with the codebook as it was.
+  // batch has been quantised with the codebook as it was; the first such batch initialises the
+  // codebook when init_from_data.
   VqOutput forward(const torch::Tensor& z);
 
   // Replaces the codes whose idle count reached dead_after_batches with rows of z (N x D) drawn
@@ -65,6 +69,7 @@ class VectorQuantizerImpl : public torch::nn::Module {
   torch::Tensor codebook_;      // K x D
   torch::Tensor usage_;         // K, int64 buffer
   torch::Tensor idle_batches_;  // K, int64 buffer: training batches since each code was last used
+  torch::Tensor initialized_;   // scalar int64 buffer: 1 once the codebook holds data
 };
 TORCH_MODULE(VectorQuantizer);
 

@@ -17,6 +17,7 @@ VectorQuantizer MakeVq(int64_t k, int64_t d, int64_t dead_after = 0) {
   o.num_codes = k;
   o.code_dim = d;
   o.dead_after_batches = dead_after;
+  o.init_from_data = false;  // the tests set or check the codebook themselves
   return VectorQuantizer(o);
 }
 
@@ -115,6 +116,26 @@ TEST(VectorQuantizerTest, NoRestartsInEvalOrWhenFrozen) {
   vq->SetFrozen(false);
   vq->forward(z);
   EXPECT_FALSE(torch::equal(vq->codebook(), before));  // three dead codes restarted
+}
+
+TEST(VectorQuantizerTest, FirstTrainingBatchInitialisesTheCodebook) {
+  torch::manual_seed(6);
+  VectorQuantizerOptions o;
+  o.num_codes = 4;
+  o.code_dim = 2;
+  VectorQuantizer vq(o);
+  const auto z = torch::randn({16, 2}) * 5 + 20;
+  vq->eval();
+  vq->forward(z);
+  const auto untouched = vq->codebook().clone();
+  EXPECT_LT(untouched.abs().max().item<float>(), 0.26f);  // eval mode does not initialise
+  vq->train();
+  vq->forward(z);
+  for (int c = 0; c < 4; ++c)
+    EXPECT_TRUE((z - vq->codebook()[c]).abs().sum(1).eq(0).any().item<bool>()) << c;
+  const auto once = vq->codebook().clone();
+  vq->forward(z + 100);  // a second batch does not re-initialise (restarts aside)
+  EXPECT_TRUE(torch::equal(vq->codebook(), once));
 }
 
 TEST(VectorQuantizerTest, PerplexityOfUniformIsK) {

@@ -1,0 +1,370 @@
+// anyact train lam: trains UniVLA's latent action model on the frames of HDF5 datasets (never
+// their actions). Stage 1 pre-trains the patch backbone (unless --backbone) and learns the
+// language-conditioned, task-irrelevant codebook; stage 2 starts from a stage-1 folder, freezes
+// that codebook and learns the task-centric one. Writes lam.pt, backbone.pt, vocab.txt,
+// losses.csv and a resumable checkpoint to --out.
+
+#include <dlfcn.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+
+#include <torch/torch.h>
+
+#include "core/error.h"
+#include "core/log.h"
+#include "core/progress.h"
+#include "learning/lam/latent_action_model.h"
+#include "learning/lam/pair_dataset.h"
+#include "learning/lam/patch_backbone.h"
+#include "learning/lam/word_tokenizer.h"
+#include "tools/verbs.h"
+
+namespace anyact::tools {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace anyact::learning::lam;
+
+struct TrainLamOptions {
+  int stage = 0;
+  std::string variant = "univla";  // univla (language in stage 1) or genie (no language, 1 stage)
+  std::vector<std::string> data;
+  std::string out, init, backbone;
+  int64_t steps = 2000, batch = 32, warmup = 100;
+  double lr = 3e-4, weight_decay = 0.01, clip = 1.0;
+  uint64_t seed = 1;
+  int64_t backbone_steps = 300, backbone_batch = 32;
+  double window_s = 1.0, nav_rate_hz = 1.0;
+  int stride = 1;
+  int64_t model_dim = 128, blocks = 4, heads = 4, queries = 4, codes = 16, code_dim = 32;
+  int64_t dead_after = 50, max_words = 24;
+  int64_t log_every = 20, checkpoint_every = 200;
+  bool resume = false;
+  int threads = 2;
+};
+
+void Validate(const TrainLamOptions& o) {
+  const std::string src = "train lam";
+  if (o.stage != 1 && o.stage != 2)
+    throw core::ConfigError(src, "--stage", std::to_string(o.stage), "must be 1 or 2");
+  if (o.variant != "univla" && o.variant != "genie")
+    throw core::ConfigError(src, "--variant", o.variant, "must be univla or genie");
+  if (o.variant == "genie" && o.stage == 2)
+    throw core::ConfigError(src, "--variant", o.variant, "the Genie-style model has one stage");
+  if (o.stage == 2 && o.init.empty() && !o.resume)
+    throw core::ConfigError(src, "--init", "", "stage 2 starts from a stage-1 --out folder");
+  for (const auto& [key, v] : {std::pair{"--steps", o.steps},
+                               {"--batch", o.batch},
+                               {"--log-every", o.log_every},
+                               {"--checkpoint-every", o.checkpoint_every}}) {
+    if (v < 1) throw core::ConfigError(src, key, std::to_string(v), "must be >= 1");
+  }
+  if (!(o.lr > 0)) throw core::ConfigError(src, "--lr", std::to_string(o.lr), "must be > 0");
+  if (o.threads < 1)
+    throw core::ConfigError(src, "--threads", std::to_string(o.threads), "must be >= 1");
+  for (const std::string& f : o.data)
+    if (!fs::exists(f)) throw core::ConfigError(src, "--data", f, "no such file");
+}
+
+// The one place for the thread setup. Measured on 2 busy cores: the transformer steps run best
+// with torch's pool at 1 thread and OpenBLAS (the matmuls) at all cores, while the convs of the
+// backbone need torch's own pool (about 10x the frames/s at 2 threads). Two full pools fight.
+enum class Phase { kConvolution, kTransformer };
+void UseThreadsFor(Phase phase, int threads) {
+  using SetThreads = void (*)(int);
+  auto* openblas = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+  if (openblas) openblas(threads);
+  torch::set_num_threads(phase == Phase::kConvolution || !openblas ? threads : 1);
+}
+
+void SetLearningRate(torch::optim::AdamW& opt, double lr) {
+  for (auto& group : opt.param_groups())
+    static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
+}
+
+std::unique_ptr<Backbone> PretrainBackbone(const PairDataset& data, const TrainLamOptions& o,
+                                           const std::string& path) {
+  PatchAutoencoder ae(PatchBackboneOptions{});
+  torch::optim::AdamW opt(ae->parameters(), torch::optim::AdamWOptions(1e-3).weight_decay(0.01));
+  core::Progress progress("backbone pretraining", o.backbone_steps);
+  float loss = 0;
+  for (int64_t step = 1; step <= o.backbone_steps; ++step) {
+    opt.zero_grad();
+    torch::Tensor l = ae->PretrainLoss(data.SampleFrames(o.backbone_batch));
+    l.backward();
+    opt.step();
+    loss = l.item<float>();
+    progress.Update(step);
+  }
+  core::LogInfo("backbone: masked reconstruction MSE {:.5f} after {} steps, {} parameters", loss,
+                o.backbone_steps, CountParameters(*ae->encoder()));
+  SavePatchEncoder(ae->encoder(), path);
+  return MakeBackbone(ae->encoder());
+}
+
+// Code histogram of a log window.
+struct Usage {
+  torch::Tensor counts;
+  void Add(const torch::Tensor& indices, int64_t k) {
+    const torch::Tensor c = torch::bincount(indices.flatten(), {}, k);
+    counts = counts.defined() ? counts + c : c;
+  }
+  double Perplexity() const {
+    if (!counts.defined()) return 0;
+    const torch::Tensor p = counts.to(torch::kDouble) / counts.sum();
+    return std::exp(-(p * torch::log(p.clamp_min(1e-300))).sum().item<double>());
+  }
+  int64_t InUse() const { return counts.defined() ? (counts > 0).sum().item<int64_t>() : 0; }
+};
+
+struct Evaluation {
+  double recon = 0, perplexity_ti = 0, perplexity_tc = 0;
+  int64_t used_ti = 0, used_tc = 0, pairs = 0;
+};
+
+// Held-out-free summary over (up to) the first 4096 pairs, in eval mode.
+Evaluation Evaluate(LatentActionModel& model, const PairDataset& data, const WordTokenizer* tok,
+                    int64_t max_words) {
+  torch::NoGradGuard no_grad;
+  model->eval();
+  Evaluation ev;
+  Usage ti, tc;
+  const int64_t n = std::min<int64_t>(data.num_pairs(), 4096), k = model->options().num_codes;
+  for (int64_t s = 0; s < n; s += 128) {
+    std::vector<int64_t> ids;
+    for (int64_t i = s; i < std::min(n, s + 128); ++i) ids.push_back(i * data.num_pairs() / n);
+    const auto b = data.Gather(ids, tok, max_words);
+    const LamOutput out = model->forward(b.o_t, b.o_tk, b.words);
+    ev.recon += out.recon_loss.item<double>() * static_cast<double>(ids.size());
+    ti.Add(out.ti.indices, k);
+    if (out.tc) tc.Add(out.tc->indices, k);
+  }
+  model->train();
+  ev.pairs = n;
+  ev.recon /= static_cast<double>(std::max<int64_t>(n, 1));
+  ev.perplexity_ti = ti.Perplexity(), ev.used_ti = ti.InUse();
+  ev.perplexity_tc = tc.Perplexity(), ev.used_tc = tc.InUse();
+  return ev;
+}
+
+int64_t ReadStep(const fs::path& path) {
+  std::ifstream in(path);
+  int64_t step = 0;
+  if (!(in >> step)) throw core::RuntimeError(path.string() + ": cannot read the step");
+  return step;
+}
+
+int Run(const TrainLamOptions& o) {
+  Validate(o);
+  UseThreadsFor(Phase::kConvolution, o.threads);
+  torch::manual_seed(o.seed);
+  const fs::path out(o.out);
+  fs::create_directories(out);
+  const bool resuming = o.resume && fs::exists(out / "checkpoint.pt");
+  const fs::path init = resuming ? out : fs::path(o.init);
+
+  // The backbone decides the frame size: a given file, the stage-1 folder's, or pretrained here.
+  std::unique_ptr<Backbone> backbone;
+  const fs::path backbone_file = out / "backbone.pt";
+  if (!o.backbone.empty()) {
+    backbone = LoadBackbone(o.backbone);
+    if (fs::path(o.backbone) != backbone_file)
+      fs::copy_file(o.backbone, backbone_file, fs::copy_options::overwrite_existing);
+  } else if (resuming || o.stage == 2) {
+    if (init != out)
+      fs::copy_file(init / "backbone.pt", backbone_file, fs::copy_options::overwrite_existing);
+    backbone = LoadBackbone(backbone_file.string());
+  }
+  const int64_t image_size = backbone ? backbone->image_size() : PatchBackboneOptions{}.image_size;
+
+  FramePairParams pp;
+  pp.window_s = o.window_s;
+  pp.discrete_rate_hz = o.nav_rate_hz;
+  pp.stride = o.stride;
+  PairDataset data = [&] {
+    core::Progress progress("read demos", 0);
+    return PairDataset::Load(o.data, pp, image_size,
+                             [&](int64_t d, int64_t) { progress.Update(d); });
+  }();
+  std::printf(
+      "| embodiment | rate Hz | k | episodes | frames | pairs |\n|---|---|---|---|---|---|\n");
+  for (const auto& [name, s] : data.Summary()) {
+    std::printf("| %s | %s | %d | %d | %lld | %lld |\n", name.c_str(),
+                s.rate_hz > 0 ? std::to_string(s.rate_hz).c_str() : "discrete", s.k, s.episodes,
+                static_cast<long long>(s.frames), static_cast<long long>(s.pairs));
+  }
+  if (data.num_pairs() == 0)
+    throw core::ConfigError("train lam", "--data", o.data.front(), "no frame pairs");
+  if (!backbone) backbone = PretrainBackbone(data, o, backbone_file.string());
+  {
+    core::Progress progress("backbone features", data.num_frames());
+    data.ComputeFeatures(*backbone, 64, false, [&](int64_t d, int64_t) { progress.Update(d); });
+  }
+
+  // Model and vocabulary.
+  const bool language = o.stage == 1 && o.variant == "univla";
+  WordTokenizer tok;
+  LatentActionModel model{nullptr};
+  if (resuming) {
+    model = LoadLam((out / "checkpoint.pt").string());
+  } else if (o.stage == 2) {
+    LatentActionModel s1 = LoadLam((init / "lam.pt").string());
+    if (s1->options().stage != 1 || !s1->options().language)
+      throw core::ConfigError("train lam", "--init", o.init, "is not a stage-1 UniVLA model");
+    model = MakeStage2(s1);
+  } else {
+    LamOptions lo;
+    lo.language = language;
+    lo.feature_dim = backbone->feature_dim(), lo.num_patches = backbone->num_patches();
+    lo.model_dim = o.model_dim, lo.heads = o.heads, lo.ff_dim = 2 * o.model_dim;
+    lo.encoder_blocks = lo.decoder_blocks = o.blocks;
+    lo.num_queries = o.queries, lo.num_codes = o.codes, lo.code_dim = o.code_dim;
+    lo.dead_after_batches = o.dead_after, lo.max_words = o.max_words;
+    if (language) tok = WordTokenizer::Build(data.Instructions());
+    lo.vocab_size = tok.size();
+    model = LatentActionModel(lo);
+  }
+  if (model->options().UsesLanguage()) {
+    if (resuming) tok = WordTokenizer::Load((out / "vocab.txt").string());
+    tok.Save((out / "vocab.txt").string());
+  }
+  const WordTokenizer* words = model->options().UsesLanguage() ? &tok : nullptr;
+  const LamOptions& mo = model->options();
+  torch::optim::AdamW opt(model->TrainableParameters(),
+                          torch::optim::AdamWOptions(o.lr).weight_decay(o.weight_decay));
+  int64_t step = 0;
+  if (resuming) {
+    torch::load(opt, (out / "optimizer.pt").string());
+    step = ReadStep(out / "step.txt");
+  }
+  core::LogInfo("lam stage {}{}: {} parameters, {} trainable; {} pairs; backbone {} ({} x {})",
+                mo.stage, language ? " with language" : "", CountParameters(*model),
+                CountParameters(*model, true), data.num_pairs(), backbone->name(),
+                backbone->num_patches(), backbone->feature_dim());
+
+  UseThreadsFor(Phase::kTransformer, o.threads);
+  // Training, with a CSV row per log window and a checkpoint every checkpoint_every steps.
+  std::ofstream csv(out / "losses.csv", resuming ? std::ios::app : std::ios::trunc);
+  if (!resuming) {
+    csv << "step,loss,recon,vq_ti,vq_tc,perplexity_ti,codes_used_ti,perplexity_tc,codes_used_tc,"
+           "lr,steps_per_s\n";
+  }
+  auto checkpoint = [&](int64_t s) {
+    SaveLam(model, (out / "checkpoint.pt").string());
+    torch::save(opt, (out / "optimizer.pt").string());
+    std::ofstream(out / "step.txt") << s << "\n";
+  };
+  model->train();
+  Usage ti, tc;
+  double sum[4] = {0, 0, 0, 0};
+  int64_t window = 0;
+  const auto start = std::chrono::steady_clock::now();
+  auto window_start = start;
+  const int64_t first_step = step;
+  {
+    core::Progress progress("train lam stage " + std::to_string(mo.stage), o.steps);
+    progress.Update(step);
+    while (step < o.steps) {
+      ++step;
+      const double lr =
+          o.lr * std::min(1.0, static_cast<double>(step) / std::max<int64_t>(o.warmup, 1));
+      SetLearningRate(opt, lr);
+      const PairDataset::Batch b = data.Sample(o.batch, words, mo.max_words);
+      opt.zero_grad();
+      const LamOutput res = model->forward(b.o_t, b.o_tk, b.words);
+      res.loss.backward();
+      torch::nn::utils::clip_grad_norm_(model->TrainableParameters(), o.clip);
+      opt.step();
+      sum[0] += res.loss.item<double>(), sum[1] += res.recon_loss.item<double>();
+      sum[2] += res.ti.loss.item<double>(), sum[3] += res.tc ? res.tc->loss.item<double>() : 0;
+      ti.Add(res.ti.indices, mo.num_codes);
+      if (res.tc) tc.Add(res.tc->indices, mo.num_codes);
+      ++window;
+      if (step % o.log_every == 0 || step == o.steps) {
+        const auto now = std::chrono::steady_clock::now();
+        const double secs = std::chrono::duration<double>(now - window_start).count();
+        const double w = static_cast<double>(window);
+        csv << step << ',' << sum[0] / w << ',' << sum[1] / w << ',' << sum[2] / w << ','
+            << sum[3] / w << ',' << ti.Perplexity() << ',' << ti.InUse() << ',' << tc.Perplexity()
+            << ',' << tc.InUse() << ',' << lr << ',' << w / secs << '\n';
+        csv.flush();
+        ti = {}, tc = {};
+        std::fill(std::begin(sum), std::end(sum), 0.0);
+        window = 0;
+        window_start = now;
+      }
+      if (step % o.checkpoint_every == 0) checkpoint(step);
+      progress.Update(step);
+    }
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  checkpoint(step);
+  SaveLam(model, (out / "lam.pt").string());
+
+  const Evaluation ev = Evaluate(model, data, words, mo.max_words);
+  std::printf(
+      "\n| stage | steps | wall s | steps/s | parameters | trainable | recon MSE | "
+      "perplexity TI | codes TI | perplexity TC | codes TC |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| %d | %lld | %.1f | %.2f | %lld | %lld | %.5f | %.2f | %lld/%lld | %.2f | %lld/%lld |\n",
+      mo.stage, static_cast<long long>(step - first_step), wall,
+      static_cast<double>(step - first_step) / std::max(wall, 1e-9),
+      static_cast<long long>(CountParameters(*model)),
+      static_cast<long long>(CountParameters(*model, true)), ev.recon, ev.perplexity_ti,
+      static_cast<long long>(ev.used_ti), static_cast<long long>(mo.num_codes), ev.perplexity_tc,
+      static_cast<long long>(ev.used_tc), static_cast<long long>(mo.stage == 2 ? mo.num_codes : 0));
+  std::printf("\nwrote %s/{lam.pt,backbone.pt,losses.csv%s} (evaluated on %lld pairs)\n",
+              o.out.c_str(), words ? ",vocab.txt" : "", static_cast<long long>(ev.pairs));
+  return 0;
+}
+
+}  // namespace
+
+void RegisterTrainLam(CLI::App& app) {
+  CLI::App* train = nullptr;
+  for (CLI::App* s : app.get_subcommands([](CLI::App* a) { return a->get_name() == "train"; }))
+    train = s;
+  if (!train) train = app.add_subcommand("train", "Train models")->require_subcommand(1);
+  auto o = std::make_shared<TrainLamOptions>();
+  auto* sub = train->add_subcommand("lam", "Train the latent action model (stage 1 or 2)");
+  sub->add_option("--stage", o->stage, "1: language-conditioned; 2: task-centric")->required();
+  sub->add_option("--variant", o->variant, "univla or genie (one stage, no language)")
+      ->capture_default_str();
+  sub->add_option("--data", o->data, "HDF5 datasets (frames and instructions)")->required();
+  sub->add_option("--out", o->out, "output folder")->required();
+  sub->add_option("--init", o->init, "stage 2: the stage-1 output folder");
+  sub->add_option("--backbone", o->backbone, "patch backbone file (ours or TorchScript)");
+  sub->add_option("--steps", o->steps, "training steps")->capture_default_str();
+  sub->add_option("--batch", o->batch, "frame pairs per step")->capture_default_str();
+  sub->add_option("--lr", o->lr, "AdamW learning rate")->capture_default_str();
+  sub->add_option("--warmup", o->warmup, "linear warm-up steps")->capture_default_str();
+  sub->add_option("--seed", o->seed, "torch seed")->capture_default_str();
+  sub->add_option("--backbone-steps", o->backbone_steps, "backbone pretraining steps")
+      ->capture_default_str();
+  sub->add_option("--window", o->window_s, "seconds between the frames of a pair")
+      ->capture_default_str();
+  sub->add_option("--nav-rate", o->nav_rate_hz, "steps per second of the discrete navigation agent")
+      ->capture_default_str();
+  sub->add_option("--stride", o->stride, "frames between consecutive pairs")->capture_default_str();
+  sub->add_option("--model-dim", o->model_dim, "transformer width")->capture_default_str();
+  sub->add_option("--blocks", o->blocks, "encoder and decoder blocks")->capture_default_str();
+  sub->add_option("--heads", o->heads, "attention heads")->capture_default_str();
+  sub->add_option("--codes", o->codes, "codes per codebook")->capture_default_str();
+  sub->add_option("--dead-after", o->dead_after, "idle batches before a code restarts")
+      ->capture_default_str();
+  sub->add_option("--log-every", o->log_every, "steps per CSV row")->capture_default_str();
+  sub->add_option("--checkpoint-every", o->checkpoint_every, "steps per checkpoint")
+      ->capture_default_str();
+  sub->add_flag("--resume", o->resume, "continue from --out's checkpoint");
+  sub->add_option("--threads", o->threads, "BLAS threads")->capture_default_str();
+  SetAction(sub, [o] { return Run(*o); });
+}
+
+}  // namespace anyact::tools
