@@ -187,9 +187,11 @@ int Run(const TrainLamOptions& o) {
   pp.discrete_rate_hz = o.nav_rate_hz;
   pp.stride = o.stride;
   PairDataset data = [&] {
-    core::Progress progress("read demos", 0);
-    return PairDataset::Load(o.data, pp, image_size,
-                             [&](int64_t d, int64_t) { progress.Update(d); });
+    std::optional<core::Progress> progress;  // the total is known once the files are open
+    return PairDataset::Load(o.data, pp, image_size, [&](int64_t d, int64_t total) {
+      if (!progress) progress.emplace("read demos", total);
+      progress->Update(d);
+    });
   }();
   std::printf(
       "| embodiment | rate Hz | k | episodes | frames | pairs |\n|---|---|---|---|---|---|\n");

@@ -1,5 +1,6 @@
 #include "learning/lam/patch_backbone.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 
@@ -140,15 +141,19 @@ PatchAutoencoderImpl::PatchAutoencoderImpl(const PatchBackboneOptions& options)
     : options_(options) {
   encoder_ = register_module("encoder", PatchEncoder(options_));
   decoder_ = torch::nn::Sequential();
-  const int64_t hidden = 2 * options_.width;
-  decoder_->push_back(torch::nn::Conv2d(torch::nn::Conv2dOptions(options_.feature_dim, hidden, 1)));
+  // Channels halve as the resolution doubles: at full width the 64-128 px layers had ten times
+  // the encoder's multiply-adds, and a thin decoder leaves more of the work to the features.
+  int64_t channels = 2 * options_.width;
+  decoder_->push_back(
+      torch::nn::Conv2d(torch::nn::Conv2dOptions(options_.feature_dim, channels, 1)));
   decoder_->push_back(torch::nn::GELU());
   const int64_t n = Downsamplings(options_);
   for (int64_t i = 0; i < n; ++i) {
-    const int64_t out = i + 1 == n ? 3 : hidden;
+    const int64_t out = i + 1 == n ? 3 : std::max<int64_t>(channels / 2, 8);
     decoder_->push_back(torch::nn::ConvTranspose2d(
-        torch::nn::ConvTranspose2dOptions(hidden, out, 4).stride(2).padding(1)));
+        torch::nn::ConvTranspose2dOptions(channels, out, 4).stride(2).padding(1)));
     if (i + 1 < n) decoder_->push_back(torch::nn::GELU());
+    channels = out;
   }
   decoder_->push_back(torch::nn::Sigmoid());
   register_module("decoder", decoder_);
