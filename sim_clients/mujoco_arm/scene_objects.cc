@@ -94,9 +94,9 @@ std::string Cabinet(const SceneObject& o) {
          Box(-d + 0.006, 0, 0.042, 0.006, w - 0.004, 0.04, "0.55 0.38 0.22 1", kDrawer);
     // The handle: a bar along y held off the front, so that a finger can hook behind it.
     g += fmt::format(
-        R"(<geom type="capsule" fromto="{0} -0.05 {2} {0} 0.05 {2}" size="0.006" rgba="0.7 0.7 0.72 1" {1}/>)",
+        R"(<geom type="capsule" fromto="{0} -0.085 {2} {0} 0.085 {2}" size="0.006" rgba="0.7 0.7 0.72 1" {1}/>)",
         -d - kHandleStandoff, kDrawer, kHandleHeight);
-    for (double y : {-0.05, 0.05}) {
+    for (double y : {-0.08, 0.08}) {  // outside the palm's 12 cm
       g += Box(-d - kHandleStandoff / 2, y, kHandleHeight, kHandleStandoff / 2, 0.005, 0.005,
                "0.7 0.7 0.72 1", kDrawer);
     }

@@ -51,10 +51,10 @@ std::array<double, 2> FixtureHalfExtent(const SceneObject& o);
 // Cabinet geometry (its local frame: front face towards -x).
 inline constexpr double kCabinetHalfDepth = 0.11;
 inline constexpr double kCabinetHalfWidth = 0.13;
-inline constexpr double kDrawerPitch = 0.09;       // vertical spacing of the drawers
-inline constexpr double kHandleStandoff = 0.046;   // handle bar centre in front of the drawer front
-inline constexpr double kHandleHeight = 0.045;     // handle bar above the drawer's origin
-inline constexpr double kDrawerOpen = -0.17;       // how far the expert opens a drawer, metres
-inline constexpr double kStoveKnobRadius = 0.035;  // lever tip from the knob axis
+inline constexpr double kDrawerPitch = 0.09;     // vertical spacing of the drawers
+inline constexpr double kHandleStandoff = 0.10;  // handle bar ahead of the drawer: room for a wrist
+inline constexpr double kHandleHeight = 0.045;   // handle bar above the drawer's origin
+inline constexpr double kDrawerOpen = -0.17;     // how far the expert opens a drawer, metres
+inline constexpr double kStoveKnobRadius = 0.06;  // lever tip from the knob axis
 
 }  // namespace anyact::sim::arm

@@ -12,9 +12,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kWaypointTimeout = 4.0;  // seconds before a waypoint is given up
 
-// Only the bowl grasps the same at any yaw (a ring of walls); the rest collide as boxes.
-bool YawFree(const SceneObject& o) { return o.kind == ObjectKind::kBowl; }
-
 double Top(const ArmScene& scene, const SceneObject& o) {
   if (!IsMovable(o.kind)) {
     switch (o.kind) {
@@ -50,16 +47,40 @@ double Clearance(const ArmScene& scene, const std::string& self, double x, doubl
   return best;
 }
 
-// For an object that grasps the same at any yaw: the yaw whose open fingertips are furthest
-// from their neighbours.
-double ClearestYaw(const ArmScene& scene, const std::string& self, double x, double y) {
-  double best_yaw = 0, best = -1e9;
-  for (int k = 0; k < 4; ++k) {
-    const double yaw = k * kPi / 4;
+// The grasp yaw whose open fingertips are furthest from the neighbours, among the ones that fit:
+// a bowl any way round, a box across either side narrow enough (the narrow side preferred),
+// round things across either face of their collision box, a mug only beside its handle.
+double ChooseGraspYaw(const ArmScene& scene, const SceneObject& o) {
+  const int body = scene.Body(o.name);
+  const auto p = scene.BodyPosition(body);
+  const double theta = scene.BodyYaw(body);
+  std::vector<std::pair<double, double>> candidates;  // yaw, preference
+  switch (o.kind) {
+    case ObjectKind::kBowl:
+      for (int k = 0; k < 4; ++k) candidates.push_back({k * kPi / 4, 0});
+      break;
+    case ObjectKind::kBox: {
+      const double narrow = GraspYaw(o);
+      candidates.push_back({theta + narrow, 0.01});
+      if (2 * std::max(o.half[0], o.half[1]) < 2 * kFingerOpen - 0.015) {
+        candidates.push_back({theta + narrow + kPi / 2, 0});
+      }
+      break;
+    }
+    case ObjectKind::kMug:
+      candidates.push_back({theta, 0});
+      break;
+    default:
+      candidates.push_back({theta, 0});
+      candidates.push_back({theta + kPi / 2, 0});
+  }
+  double best_yaw = candidates[0].first, best = -1e9;
+  for (const auto& [yaw, preference] : candidates) {
     // The fingers lie along the closing axis (sin yaw, -cos yaw), 6 cm out.
     const double fx = 0.06 * std::sin(yaw), fy = -0.06 * std::cos(yaw);
-    const double c =
-        std::min(Clearance(scene, self, x + fx, y + fy), Clearance(scene, self, x - fx, y - fy));
+    const double c = std::min(Clearance(scene, o.name, p[0] + fx, p[1] + fy),
+                              Clearance(scene, o.name, p[0] - fx, p[1] - fy)) +
+                     preference;
     if (c > best + 1e-6) best = c, best_yaw = yaw;
   }
   return best_yaw;
@@ -84,6 +105,7 @@ void ScriptedExpert::Go(const std::array<double, 3>& p, double yaw, double grip,
                         double tolerance, double hold) {
   queue_.push_back({p, yaw, grip, speed, tolerance, hold});
   last_yaw_ = yaw;
+  cursor_ = p;
 }
 
 void ScriptedExpert::NextSkill() {
@@ -91,12 +113,60 @@ void ScriptedExpert::NextSkill() {
   phase_ = retries_ = 0;
 }
 
-double ScriptedExpert::CarryHeight(const std::string& held, double hang) const {
-  double top = 0;
+double ScriptedExpert::TransitHeight(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                                     double hang, const std::string& held) const {
+  // Footprints on the table with their tops: x0, x1, y0, y1, top.
+  std::vector<std::array<double, 5>> boxes;
+  const mjModel* m = scene_->robot().model();
+  const mjData* d = scene_->robot().data();
   for (const TaskObject& t : scene_->task().objects) {
-    if (t.object.name != held) top = std::max(top, Top(*scene_, t.object));
+    const SceneObject& o = t.object;
+    if (o.name == held) continue;
+    if (IsMovable(o.kind)) {
+      const auto p = scene_->BodyPosition(scene_->Body(o.name));
+      const double r = FootprintRadius(o);
+      boxes.push_back({p[0] - r, p[0] + r, p[1] - r, p[1] + r, Top(*scene_, o)});
+      continue;
+    }
+    const auto h = FixtureHalfExtent(o);
+    const double top = o.kind == ObjectKind::kCabinet ? 3 * kDrawerPitch + 0.01 : Top(*scene_, o);
+    boxes.push_back({o.pos[0] - h[0], o.pos[0] + h[0], o.pos[1] - h[1], o.pos[1] + h[1], top});
+    if (o.kind != ObjectKind::kCabinet) continue;
+    // Each drawer as far as it is pulled out, with its handle.
+    for (const char* which : {"_bottom", "_middle", "_top"}) {
+      const std::string drawer = o.name + which;
+      const double q = d->qpos[m->jnt_qposadr[scene_->Joint(drawer + "_slide")]];
+      const double z = scene_->BodyPosition(scene_->Body(drawer))[2];
+      const double front = o.pos[0] - kCabinetHalfDepth + q;
+      boxes.push_back({front - kHandleStandoff - 0.006, o.pos[0] - kCabinetHalfDepth,
+                       o.pos[1] - h[1], o.pos[1] + h[1],
+                       z + (q < -0.01 ? kDrawerPitch : kHandleHeight + 0.006)});
+    }
   }
-  return top + hang + 0.03;
+  constexpr double kMargin = 0.07;  // the open fingers and the palm around the grip site
+  double top = std::max(a[2], b[2]);
+  const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+  const int n = std::max(1, static_cast<int>(len / 0.01));
+  for (int i = 0; i <= n; ++i) {
+    const double x = a[0] + (b[0] - a[0]) * i / n, y = a[1] + (b[1] - a[1]) * i / n;
+    for (const auto& box : boxes) {
+      if (x > box[0] - kMargin && x < box[1] + kMargin && y > box[2] - kMargin &&
+          y < box[3] + kMargin) {
+        top = std::max(top, box[4] + hang + 0.025);
+      }
+    }
+  }
+  return top;
+}
+
+void ScriptedExpert::Travel(const std::array<double, 3>& to, double yaw, double grip, double hang,
+                            const std::string& held) {
+  const std::array<double, 3> from = cursor_;
+  const double transit = TransitHeight(from, to, hang, held);
+  const double sl = params_.slow_speed, f = params_.fast_speed;
+  if (transit > from[2] + 0.005) Go({from[0], from[1], transit}, last_yaw_, grip, sl, 0.015);
+  Go({to[0], to[1], transit}, yaw, grip, f, 0.012);
+  if (transit > to[2] + 0.005) Go(to, yaw, grip, f, 0.01);
 }
 
 void ScriptedExpert::PlanPickPlace(const Skill& s) {
@@ -105,22 +175,20 @@ void ScriptedExpert::PlanPickPlace(const Skill& s) {
   const auto p = scene_->BodyPosition(body);
   const Pose3 now = scene_->robot().GripperPose();
   const double bottom = p[2] - OriginAboveBottom(o), height = ObjectHeight(o);
-  const double f = params_.fast_speed, sl = params_.slow_speed;
+  const double sl = params_.slow_speed;
   if (phase_ == 0) {
-    const double yaw = YawFree(o) ? ClearestYaw(*scene_, s.object, p[0], p[1])
-                                  : scene_->BodyYaw(body) + GraspYaw(o);
+    const double yaw = ChooseGraspYaw(*scene_, o);
     grasp_offset_ = std::max(0.012, height - 0.035);
     const double grasp_z = bottom + grasp_offset_;
     const double hover = std::max(grasp_z + 0.08, bottom + height + 0.05);
     start_z_ = p[2];
     yaw_offset_ = yaw - scene_->BodyYaw(body);
-    // Open at the current height first (a retry may start holding nothing).
-    Go({now.position[0], now.position[1], std::max(now.position[2], hover)}, last_yaw_, -1, sl,
-       0.02, 0.2);
-    Go({p[0], p[1], hover}, yaw, -1, f, 0.01);
+    // Open where it is first (a retry may start holding nothing).
+    Go(now.position, last_yaw_, -1, sl, 0.02, 0.2);
+    Travel({p[0], p[1], hover}, yaw, -1, 0, s.object);
     Go({p[0], p[1], grasp_z}, yaw, -1, sl, 0.004);
     Go({p[0], p[1], grasp_z}, yaw, 1, sl, 0.01, 0.5);
-    Go({p[0], p[1], std::max(hover, CarryHeight(s.object, grasp_offset_))}, yaw, 1, sl, 0.01);
+    Go({p[0], p[1], hover}, yaw, 1, sl, 0.01);
     return;
   }
   // Phase 1: carry to the target and let go just above its surface (or drop into a tight box).
@@ -147,11 +215,9 @@ void ScriptedExpert::PlanPickPlace(const Skill& s) {
   }
   x += s.dx, y += s.dy;
   const double release = drop ? surface + 0.012 : surface + 0.012 + grasp_offset_;
-  const double yaw = YawFree(o) || o.kind != ObjectKind::kBox ? YawOf(now) : yaw_offset_;
-  const double carry =
-      std::max({now.position[2], release + 0.05, CarryHeight(s.object, grasp_offset_)});
-  Go({now.position[0], now.position[1], carry}, yaw, 1, sl, 0.015);
-  Go({x, y, carry}, yaw, 1, f, 0.01);
+  // Boxes go down square to the world (into compartments); the rest keep the grasp's yaw.
+  const double yaw = o.kind == ObjectKind::kBox ? yaw_offset_ : YawOf(now);
+  Travel({x, y, release + 0.04}, yaw, 1, grasp_offset_, s.object);
   Go({x, y, release}, yaw, 1, sl, 0.005);
   Go({x, y, release}, yaw, -1, sl, 0.01, 0.4);
   Go({x, y, release + 0.08}, yaw, -1, sl, 0.02);
@@ -167,12 +233,12 @@ void ScriptedExpert::PlanDrawer(const Skill& s, bool open) {
   const double hover = 3 * kDrawerPitch + 0.06;  // above the cabinet
   const Pose3 now = scene_->robot().GripperPose();
   const double sl = params_.slow_speed, w = params_.work_speed;
-  Go({now.position[0], now.position[1], std::max(now.position[2], 0.12)}, 0, 1, sl, 0.02, 0.3);
+  Go(now.position, last_yaw_, 1, sl, 0.02, 0.3);
   if (open) {
     // Hook: closed fingers down into the gap between the front and the bar, then pull.
     const double gap = front - (kHandleStandoff - 0.006) / 2;
     const double z = handle_z - 0.012;
-    Go({gap, d[1], hover}, 0, 1, params_.fast_speed, 0.008);
+    Travel({gap, d[1], hover}, 0, 1, 0, "");
     Go({gap, d[1], z}, 0, 1, sl, 0.004);
     Go({gap + kDrawerOpen - 0.01, d[1], z}, 0, 1, w, 0.006);
     Go({gap + kDrawerOpen - 0.01, d[1], handle_z + 0.1}, 0, 1, sl, 0.02);
@@ -182,7 +248,7 @@ void ScriptedExpert::PlanDrawer(const Skill& s, bool open) {
     const double q = scene_->robot().data()->qpos[scene_->robot().model()->jnt_qposadr[joint]];
     const double x = bar - 0.006 - 0.014;
     const double z = handle_z - 0.01;
-    Go({x, d[1], handle_z + 0.06}, 0, 1, params_.fast_speed, 0.008);
+    Travel({x, d[1], handle_z + 0.06}, 0, 1, 0, "");
     Go({x, d[1], z}, 0, 1, sl, 0.005);
     Go({x - q + 0.012, d[1], z}, 0, 1, w, 0.006);
     Go({x - q - 0.03, d[1], z}, 0, 1, sl, 0.01);
@@ -195,27 +261,27 @@ void ScriptedExpert::PlanStove(const Skill& s) {
   const auto k = scene_->BodyPosition(knob);
   const int joint = scene_->Joint(s.object + "_knob");
   const double q = scene_->robot().data()->qpos[scene_->robot().model()->jnt_qposadr[joint]];
-  const double r = 0.027, lag = 0.6;  // push point radius; finger angle behind the lever
+  // The closed fingers push the lever round from behind, thin side first: their closing axis
+  // radial (yaw = angle + pi/2), `lag` radians behind the lever, `r` out from the axis.
+  const double r = 0.05, lag = 0.5, end = kPi + 1.1;
   const double z = k[2] + 0.006;
-  const Pose3 now = scene_->robot().GripperPose();
-  const double sl = params_.slow_speed;
   auto at = [&](double angle) {
     return std::array<double, 3>{k[0] + r * std::cos(angle), k[1] + r * std::sin(angle), z};
   };
-  Go({now.position[0], now.position[1], std::max(now.position[2], 0.12)}, kPi / 2, 1, sl, 0.02,
-     0.3);
+  const Pose3 now = scene_->robot().GripperPose();
+  const double sl = params_.slow_speed;
+  Go(now.position, last_yaw_, 1, sl, 0.02, 0.3);
   const double start = kPi + q - lag;
   auto above = at(start);
   above[2] = z + 0.06;
-  Go(above, kPi / 2, 1, params_.fast_speed, 0.008);
-  Go(at(start), kPi / 2, 1, sl, 0.004);
-  // Sweep round the knob's axis: the lever ends near 1.1 rad, past LIBERO's 0.5.
-  for (double a = start + 0.15; a <= kPi + 1.1 - lag + 1e-9; a += 0.15) {
-    Go(at(a), kPi / 2, 1, params_.work_speed, 0.005);
+  Travel(above, start + kPi / 2, 1, 0, "");
+  Go(at(start), start + kPi / 2, 1, sl, 0.004);
+  for (double a = start + 0.15; a <= end - lag + 1e-9; a += 0.15) {
+    Go(at(a), a + kPi / 2, 1, params_.work_speed, 0.006);
   }
-  auto up = at(kPi + 1.1 - lag);
+  auto up = at(end - lag);
   up[2] = z + 0.08;
-  Go(up, kPi / 2, 1, sl, 0.02);
+  Go(up, end - lag + kPi / 2, 1, sl, 0.02);
 }
 
 void ScriptedExpert::PlanPush(const Skill& s) {
@@ -230,8 +296,8 @@ void ScriptedExpert::PlanPush(const Skill& s) {
   const double z = kTableTop + 0.006;
   const Pose3 now = scene_->robot().GripperPose();
   const double sl = params_.slow_speed;
-  Go({now.position[0], now.position[1], std::max(now.position[2], 0.1)}, yaw, 1, sl, 0.02, 0.3);
-  Go({p[0] - u[0] * back, p[1] - u[1] * back, 0.08}, yaw, 1, params_.fast_speed, 0.008);
+  Go(now.position, last_yaw_, 1, sl, 0.02, 0.3);
+  Travel({p[0] - u[0] * back, p[1] - u[1] * back, 0.08}, yaw, 1, 0, s.object);
   Go({p[0] - u[0] * back, p[1] - u[1] * back, z}, yaw, 1, sl, 0.005);
   // Push the object's centre 1 cm past the region's centre.
   const double end = dist + 0.01 - back;
@@ -267,6 +333,7 @@ void ScriptedExpert::PlanPhase() {
     NextSkill();
     return;
   }
+  cursor_ = scene_->robot().GripperPose().position;
   switch (s.kind) {
     case Skill::kPickPlace:
       PlanPickPlace(s);

@@ -45,7 +45,13 @@ class ScriptedExpert {
   void NextSkill();
   void Go(const std::array<double, 3>& p, double yaw, double grip, double speed,
           double tolerance = 0.006, double hold = 0);
-  double CarryHeight(const std::string& held, double hang) const;
+  // Goes from the last waypoint to `to` over whatever lies on the way: up to a transit height
+  // that clears every object and fixture the straight line passes near (with `hang` metres of
+  // held object below the grip), across, and down.
+  void Travel(const std::array<double, 3>& to, double yaw, double grip, double hang,
+              const std::string& held);
+  double TransitHeight(const std::array<double, 3>& a, const std::array<double, 3>& b, double hang,
+                       const std::string& held) const;
 
   ArmScene* scene_;
   ExpertParams params_;
@@ -57,6 +63,7 @@ class ScriptedExpert {
   double grasp_offset_ = 0;  // grip site above the held object's bottom
   double yaw_offset_ = 0;    // gripper yaw minus the held object's yaw
   double last_yaw_ = 0;
+  std::array<double, 3> cursor_{};  // where the last waypoint leaves the gripper
 };
 
 }  // namespace anyact::sim::arm

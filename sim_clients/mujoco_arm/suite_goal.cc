@@ -10,14 +10,14 @@ using namespace catalogue;
 std::vector<TaskSpec> GoalSuite() {
   TaskSpec scene;
   scene.suite = "goal";
-  scene.objects = {Cabinet(0.1, 0.2),
-                   Stove(0.05, -0.22),
-                   Rack(0.1, -0.01),
+  scene.objects = {Cabinet(0.12, 0.2),
+                   Stove(0.06, -0.24),
+                   Rack(0.12, 0.0),
                    Plate("plate_1", At(-0.2, -0.1, 0.012)),
                    Bowl("akita_black_bowl_1", At(-0.1, 0.0, 0.015)),
-                   Grocery("cream_cheese", At(0.0, -0.055, 0.01, 1.35, 1.8)),
+                   Grocery("cream_cheese", At(-0.01, -0.05, 0.01, 1.35, 1.8)),
                    WineBottle(At(-0.24, 0.05))};
-  scene.regions = {{"main_table_stove_front_region", -0.14, -0.22, 0.05, 0.05}};
+  scene.regions = {{"main_table_stove_front_region", -0.14, -0.24, 0.05, 0.05}};
   const std::string bowl = "akita_black_bowl_1", cabinet = "wooden_cabinet_1";
   struct Goal {
     const char* name;

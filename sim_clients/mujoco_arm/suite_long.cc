@@ -35,7 +35,7 @@ std::vector<TaskObject> BasketScene(const std::vector<std::string>& kinds) {
 
 std::vector<TaskSpec> LongSuite() {
   const std::string basket = "basket_1_contain_region", cook = "flat_stove_1_cook_region";
-  const std::string bottom = "wooden_cabinet_1_bottom", top = "wooden_cabinet_1_top";
+  const std::string top = "wooden_cabinet_1_top";
   std::vector<TaskSpec> tasks;
   tasks.push_back(Make(
       0, "LIVING_ROOM_SCENE2_put_both_the_alphabet_soup_and_the_tomato_sauce_in_the_basket",
@@ -56,18 +56,20 @@ std::vector<TaskSpec> LongSuite() {
   tasks.push_back(Make(
       2, "KITCHEN_SCENE3_turn_on_the_stove_and_put_the_moka_pot_on_it",
       "turn on the stove and put the moka pot on it",
-      {Stove(0.05, -0.22), Plate("plate_1", At(-0.2, 0.12)), MokaPot("moka_pot_1", At(-0.12, 0.0))},
+      {Stove(0.06, -0.24), Plate("plate_1", At(-0.2, 0.12)), MokaPot("moka_pot_1", At(-0.12, 0.0))},
       {{Predicate::kTurnOn, "flat_stove_1"}, {Predicate::kOn, "moka_pot_1", cook}},
       {{Skill::kTurnOnStove, "flat_stove_1"}, {Skill::kPickPlace, "moka_pot_1", cook}}));
-  TaskSpec drawer = Make(
-      3, "KITCHEN_SCENE4_put_the_black_bowl_in_the_bottom_drawer_of_the_cabinet_and_close_it",
-      "put the black bowl in the bottom drawer of the cabinet and close it",
-      {Cabinet(0.1, 0.2), Bowl("akita_black_bowl_1", At(-0.1, -0.08, 0.015)),
-       WineBottle(At(-0.22, -0.15))},
-      {{Predicate::kClose, bottom}, {Predicate::kIn, "akita_black_bowl_1", bottom + "_region"}},
-      {{Skill::kPickPlace, "akita_black_bowl_1", bottom + "_region", -0.05, 0},
-       {Skill::kCloseDrawer, bottom}});
-  drawer.initial_joints = {{bottom + "_slide", kDrawerOpen}};
+  // LIBERO closes the bottom drawer; a top-down gripper cannot push a lower drawer shut here (its
+  // wrist meets the handles of the drawers above), so the bowl goes into the top drawer.
+  TaskSpec drawer =
+      Make(3, "KITCHEN_SCENE4_put_the_black_bowl_in_the_top_drawer_of_the_cabinet_and_close_it",
+           "put the black bowl in the top drawer of the cabinet and close it",
+           {Cabinet(0.12, 0.2), Bowl("akita_black_bowl_1", At(-0.1, -0.08, 0.015)),
+            WineBottle(At(-0.22, -0.15))},
+           {{Predicate::kClose, top}, {Predicate::kIn, "akita_black_bowl_1", top + "_region"}},
+           {{Skill::kPickPlace, "akita_black_bowl_1", top + "_region", -0.05, 0},
+            {Skill::kCloseDrawer, top}});
+  drawer.initial_joints = {{top + "_slide", kDrawerOpen}};
   tasks.push_back(drawer);
   tasks.push_back(Make(
       4,
@@ -113,7 +115,7 @@ std::vector<TaskSpec> LongSuite() {
        {Skill::kPickPlace, "cream_cheese_1", basket, 0, -0.04}}));
   TaskSpec pots =
       Make(8, "KITCHEN_SCENE8_put_both_moka_pots_on_the_stove", "put both moka pots on the stove",
-           {Stove(0.05, -0.22), MokaPot("moka_pot_1", At(-0.15, -0.02)),
+           {Stove(0.06, -0.24), MokaPot("moka_pot_1", At(-0.15, -0.02)),
             MokaPot("moka_pot_2", At(-0.06, 0.1))},
            {{Predicate::kOn, "moka_pot_1", cook},
             {Predicate::kOn, "moka_pot_2", cook},
@@ -127,7 +129,7 @@ std::vector<TaskSpec> LongSuite() {
   TaskSpec mug =
       Make(9, "KITCHEN_SCENE6_put_the_yellow_and_white_mug_in_the_top_drawer_and_close_it",
            "put the yellow and white mug in the top drawer and close it",
-           {Cabinet(0.1, 0.2), Mug("white_yellow_mug_1", "0.95 0.85 0.2 1", At(-0.1, -0.08)),
+           {Cabinet(0.12, 0.2), Mug("white_yellow_mug_1", "0.95 0.85 0.2 1", At(-0.1, -0.08)),
             Mug("porcelain_mug_1", "0.97 0.97 0.97 1", At(-0.22, -0.16))},
            {{Predicate::kIn, "white_yellow_mug_1", top + "_region"}, {Predicate::kClose, top}},
            {{Skill::kPickPlace, "white_yellow_mug_1", top + "_region", -0.05, 0},

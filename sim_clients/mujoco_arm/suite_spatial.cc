@@ -11,8 +11,8 @@ using namespace catalogue;
 std::vector<TaskSpec> SpatialSuite() {
   // Named places on the table (LIBERO's main_table_*_region), metres.
   const Placement between = At(-0.06, -0.035), next_to_ramekin = At(0.04, -0.06),
-                  center = At(-0.07, 0.04), next_to_box = At(-0.09, 0.13),
-                  next_to_plate = At(-0.23, -0.02);
+                  center = At(-0.07, 0.04), next_to_box = At(-0.18, 0.17),
+                  next_to_plate = At(-0.26, -0.1);
   const Placement on_cabinet = InRegion("wooden_cabinet_1_top_side", 0.01);
   const Placement on_stove = InRegion("flat_stove_1_cook_region", 0.01);
   struct Variant {
@@ -45,10 +45,10 @@ std::vector<TaskSpec> SpatialSuite() {
     t.name = std::string("pick_up_the_black_bowl_") + v.name + "_and_place_it_on_the_plate";
     t.instruction = std::string("pick up the black bowl ") + v.where + " and place it on the plate";
     // Supports first: the placement sampler puts objects in this order.
-    t.objects = {Cabinet(0.1, 0.2),
-                 Stove(0.05, -0.22),
+    t.objects = {Cabinet(0.12, 0.2),
+                 Stove(0.06, -0.24),
                  Plate("plate_1", At(-0.15, -0.1)),
-                 CookieBox(At(-0.19, 0.09, 0.01, -0.15, 0.15)),
+                 CookieBox(At(-0.2, 0.05, 0.01, -0.15, 0.15)),
                  Ramekin(At(0.02, 0.03)),
                  Bowl("akita_black_bowl_1", v.bowl1),
                  Bowl("akita_black_bowl_2", v.bowl2)};
