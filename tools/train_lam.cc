@@ -21,6 +21,7 @@
 #include "learning/lam/latent_action_model.h"
 #include "learning/lam/pair_dataset.h"
 #include "learning/lam/patch_backbone.h"
+#include "learning/lam/token_probe.h"
 #include "learning/lam/word_tokenizer.h"
 #include "tools/verbs.h"
 
@@ -122,34 +123,26 @@ struct Usage {
   int64_t InUse() const { return counts.defined() ? (counts > 0).sum().item<int64_t>() : 0; }
 };
 
-struct Evaluation {
-  double recon = 0, perplexity_ti = 0, perplexity_tc = 0;
-  int64_t used_ti = 0, used_tc = 0, pairs = 0;
-};
-
-// Held-out-free summary over (up to) the first 4096 pairs, in eval mode.
-Evaluation Evaluate(LatentActionModel& model, const PairDataset& data, const WordTokenizer* tok,
-                    int64_t max_words) {
-  torch::NoGradGuard no_grad;
-  model->eval();
-  Evaluation ev;
-  Usage ti, tc;
-  const int64_t n = std::min<int64_t>(data.num_pairs(), 4096), k = model->options().num_codes;
-  for (int64_t s = 0; s < n; s += 128) {
-    std::vector<int64_t> ids;
-    for (int64_t i = s; i < std::min(n, s + 128); ++i) ids.push_back(i * data.num_pairs() / n);
-    const auto b = data.Gather(ids, tok, max_words);
-    const LamOutput out = model->forward(b.o_t, b.o_tk, b.words);
-    ev.recon += out.recon_loss.item<double>() * static_cast<double>(ids.size());
-    ti.Add(out.ti.indices, k);
-    if (out.tc) tc.Add(out.tc->indices, k);
+// Held-out probes from each codebook's tokens to the true actions, one row per embodiment.
+void PrintProbes(const PairDataset& data, const PairLabels& labels, const LamOptions& mo) {
+  std::vector<std::pair<std::string, torch::Tensor>> sets;
+  const std::string ti = !mo.language ? "genie (all change)" : "TI (stage 1)";
+  sets.emplace_back(ti, labels.ti);
+  if (labels.tc.defined()) {
+    sets.emplace_back("TC (stage 2)", labels.tc);
+    sets.emplace_back("TI + TC", torch::cat({labels.ti, labels.tc + mo.num_codes}, 1));
   }
-  model->train();
-  ev.pairs = n;
-  ev.recon /= static_cast<double>(std::max<int64_t>(n, 1));
-  ev.perplexity_ti = ti.Perplexity(), ev.used_ti = ti.InUse();
-  ev.perplexity_tc = tc.Perplexity(), ev.used_tc = tc.InUse();
-  return ev;
+  std::printf(
+      "\n| tokens | embodiment | probe | held-out score | baseline | train / test pairs |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  for (const auto& [name, tokens] : sets) {
+    const int64_t k = name == "TI + TC" ? 2 * mo.num_codes : mo.num_codes;
+    for (const ProbeResult& r : ProbeTokens(data, tokens, k)) {
+      std::printf("| %s | %s | %s | %.3f | %.3f | %lld / %lld |\n", name.c_str(),
+                  r.embodiment.c_str(), r.discrete ? "accuracy" : "R^2", r.score, r.baseline,
+                  static_cast<long long>(r.train_pairs), static_cast<long long>(r.test_pairs));
+    }
+  }
 }
 
 int64_t ReadStep(const fs::path& path) {
@@ -157,6 +150,16 @@ int64_t ReadStep(const fs::path& path) {
   int64_t step = 0;
   if (!(in >> step)) throw core::RuntimeError(path.string() + ": cannot read the step");
   return step;
+}
+
+// Drops the CSV rows logged after a step (and keeps the header).
+void KeepCsvRowsUpTo(const fs::path& path, int64_t step) {
+  std::ifstream in(path);
+  std::string line, kept;
+  for (bool header = true; std::getline(in, line); header = false)
+    if (header || std::stoll(line.substr(0, line.find(','))) <= step) kept += line + "\n";
+  in.close();
+  std::ofstream(path, std::ios::trunc) << kept;
 }
 
 int Run(const TrainLamOptions& o) {
@@ -214,6 +217,11 @@ int Run(const TrainLamOptions& o) {
   LatentActionModel model{nullptr};
   if (resuming) {
     model = LoadLam((out / "checkpoint.pt").string());
+    if (model->options().stage != o.stage) {
+      throw core::ConfigError(
+          "train lam", "--stage", std::to_string(o.stage),
+          "the checkpoint in --out is stage " + std::to_string(model->options().stage));
+    }
   } else if (o.stage == 2) {
     LatentActionModel s1 = LoadLam((init / "lam.pt").string());
     if (s1->options().stage != 1 || !s1->options().language)
@@ -243,9 +251,11 @@ int Run(const TrainLamOptions& o) {
   if (resuming) {
     torch::load(opt, (out / "optimizer.pt").string());
     step = ReadStep(out / "step.txt");
+    KeepCsvRowsUpTo(out / "losses.csv", step);  // rows after the checkpoint will be redone
+    torch::manual_seed(o.seed + static_cast<uint64_t>(step));  // new batches, still seeded
   }
   core::LogInfo("lam stage {}{}: {} parameters, {} trainable; {} pairs; backbone {} ({} x {})",
-                mo.stage, language ? " with language" : "", CountParameters(*model),
+                mo.stage, mo.UsesLanguage() ? " with language" : "", CountParameters(*model),
                 CountParameters(*model, true), data.num_pairs(), backbone->name(),
                 backbone->num_patches(), backbone->feature_dim());
 
@@ -309,21 +319,25 @@ int Run(const TrainLamOptions& o) {
   checkpoint(step);
   SaveLam(model, (out / "lam.pt").string());
 
-  const Evaluation ev = Evaluate(model, data, words, mo.max_words);
+  // Every pair labelled in eval mode: reconstruction, code usage and the probes.
+  const PairLabels labels = LabelPairs(model, data, words);
+  Usage all_ti, all_tc;
+  all_ti.Add(labels.ti, mo.num_codes);
+  if (labels.tc.defined()) all_tc.Add(labels.tc, mo.num_codes);
+  const double rate = static_cast<double>(step - first_step) / std::max(wall, 1e-9);
   std::printf(
-      "\n| stage | steps | wall s | steps/s | parameters | trainable | recon MSE | "
-      "perplexity TI | codes TI | perplexity TC | codes TC |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
-  std::printf(
-      "| %d | %lld | %.1f | %.2f | %lld | %lld | %.5f | %.2f | %lld/%lld | %.2f | %lld/%lld |\n",
-      mo.stage, static_cast<long long>(step - first_step), wall,
-      static_cast<double>(step - first_step) / std::max(wall, 1e-9),
-      static_cast<long long>(CountParameters(*model)),
-      static_cast<long long>(CountParameters(*model, true)), ev.recon, ev.perplexity_ti,
-      static_cast<long long>(ev.used_ti), static_cast<long long>(mo.num_codes), ev.perplexity_tc,
-      static_cast<long long>(ev.used_tc), static_cast<long long>(mo.stage == 2 ? mo.num_codes : 0));
-  std::printf("\nwrote %s/{lam.pt,backbone.pt,losses.csv%s} (evaluated on %lld pairs)\n",
-              o.out.c_str(), words ? ",vocab.txt" : "", static_cast<long long>(ev.pairs));
+      "\n| stage | steps | wall s | steps/s | parameters | trainable | recon MSE | perplexity TI | "
+      "codes TI | perplexity TC | codes TC |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| %d | %lld | %.1f | %.2f | %lld | %lld | %.5f | %.2f | %lld/%lld | %.2f | %lld |\n",
+              mo.stage, static_cast<long long>(step - first_step), wall, rate,
+              static_cast<long long>(CountParameters(*model)),
+              static_cast<long long>(CountParameters(*model, true)), labels.recon,
+              all_ti.Perplexity(), static_cast<long long>(all_ti.InUse()),
+              static_cast<long long>(mo.num_codes), all_tc.Perplexity(),
+              static_cast<long long>(all_tc.InUse()));
+  PrintProbes(data, labels, mo);
+  std::printf("\nwrote %s/{lam.pt,backbone.pt,losses.csv%s}; %lld pairs labelled\n", o.out.c_str(),
+              words ? ",vocab.txt" : "", static_cast<long long>(data.num_pairs()));
   return 0;
 }
 

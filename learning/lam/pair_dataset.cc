@@ -28,6 +28,10 @@ PairDataset PairDataset::Load(const std::vector<std::string>& files, const Frame
       e.source = source;
       e.embodiment = demo.embodiment;
       e.instruction = demo.instruction;
+      e.discrete = ClockForEmbodiment(demo.embodiment, demo.control_rate_hz).discrete;
+      if (demo.action_dim > 0) {
+        e.actions = torch::tensor(demo.actions, torch::kFloat32).view({demo.num_steps, -1});
+      }
       const FrameClock clock = ClockForEmbodiment(demo.embodiment, demo.control_rate_hz);
       try {
         e.k = FrameInterval(clock, demo.num_steps, params);

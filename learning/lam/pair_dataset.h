@@ -27,6 +27,9 @@ struct LamEpisode {
   int k = 0;               // frame interval of this episode's embodiment
   torch::Tensor frames;    // T x 3 x S x S uint8 (dropped by ComputeFeatures unless kept)
   torch::Tensor features;  // T x P x D float, after ComputeFeatures
+  bool discrete = false;   // a discrete-step agent (its actions are class ids)
+  // T x A float: kept only to evaluate tokens with a probe; training and labelling never read it.
+  torch::Tensor actions;
 };
 
 struct EmbodimentSummary {
@@ -63,6 +66,11 @@ class PairDataset {
   Batch Gather(const std::vector<int64_t>& pair_ids, const WordTokenizer* tokenizer,
                int64_t max_words) const;
 
+  // The episode and frames of a pair.
+  int EpisodeOf(int64_t pair_id) const { return pairs_.at(static_cast<size_t>(pair_id)).episode; }
+  FramePair FramesOf(int64_t pair_id) const {
+    return pairs_.at(static_cast<size_t>(pair_id)).frames;
+  }
   std::vector<std::string> Instructions() const;
   std::map<std::string, EmbodimentSummary> Summary() const;
   const std::vector<LamEpisode>& episodes() const { return episodes_; }

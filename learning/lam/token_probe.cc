@@ -1,0 +1,102 @@
+#include "learning/lam/token_probe.h"
+
+#include <algorithm>
+#include <map>
+
+namespace anyact::learning::lam {
+namespace {
+
+// One-hot per token slot, plus a bias column: pairs x (N * K + 1).
+torch::Tensor OneHot(const torch::Tensor& tokens, int64_t num_codes) {
+  const torch::Tensor oh = torch::one_hot(tokens, num_codes).to(torch::kDouble);
+  return torch::cat({oh.flatten(1), torch::ones({tokens.size(0), 1}, torch::kDouble)}, 1);
+}
+
+torch::Tensor Ridge(const torch::Tensor& x, const torch::Tensor& y, double ridge) {
+  const torch::Tensor eye = torch::eye(x.size(1), torch::kDouble) * ridge;
+  return torch::linalg::solve(x.t().matmul(x) + eye, x.t().matmul(y), true);
+}
+
+}  // namespace
+
+PairLabels LabelPairs(LatentActionModel& model, const PairDataset& data,
+                      const WordTokenizer* tokenizer, int64_t batch) {
+  torch::NoGradGuard no_grad;
+  const bool was_training = model->is_training();
+  model->eval();
+  std::vector<torch::Tensor> ti, tc;
+  PairLabels labels;
+  for (int64_t s = 0; s < data.num_pairs(); s += batch) {
+    std::vector<int64_t> ids;
+    for (int64_t i = s; i < std::min(data.num_pairs(), s + batch); ++i) ids.push_back(i);
+    const PairDataset::Batch b = data.Gather(ids, tokenizer, model->options().max_words);
+    const LamOutput out = model->forward(b.o_t, b.o_tk, b.words);
+    labels.recon += out.recon_loss.item<double>() * static_cast<double>(ids.size());
+    ti.push_back(out.ti.indices);
+    if (out.tc) tc.push_back(out.tc->indices);
+  }
+  model->train(was_training);
+  labels.recon /= static_cast<double>(std::max<int64_t>(data.num_pairs(), 1));
+  if (!ti.empty()) labels.ti = torch::cat(ti);
+  if (!tc.empty()) labels.tc = torch::cat(tc);
+  return labels;
+}
+
+std::vector<ProbeResult> ProbeTokens(const PairDataset& data, const torch::Tensor& tokens,
+                                     int64_t num_codes, const ProbeOptions& options) {
+  TORCH_CHECK(tokens.dim() == 2 && tokens.size(0) == data.num_pairs(), "probe: tokens ",
+              tokens.sizes(), " are not pairs x N for ", data.num_pairs(), " pairs");
+  // Rows of each embodiment, split by episode.
+  struct Rows {
+    std::vector<int64_t> train, test;
+    std::vector<torch::Tensor> train_y, test_y;
+    bool discrete = false;
+  };
+  std::map<std::string, Rows> by_embodiment;
+  for (int64_t p = 0; p < data.num_pairs(); ++p) {
+    const int ei = data.EpisodeOf(p);
+    const LamEpisode& e = data.episodes()[ei];
+    if (!e.actions.defined()) continue;
+    const FramePair f = data.FramesOf(p);
+    const torch::Tensor y =
+        e.discrete ? e.actions[f.first] : e.actions.slice(0, f.first, f.second).mean(0);
+    Rows& r = by_embodiment[e.embodiment];
+    r.discrete = e.discrete;
+    const bool held_out = ei % options.holdout_every == 0;
+    (held_out ? r.test : r.train).push_back(p);
+    (held_out ? r.test_y : r.train_y).push_back(y.to(torch::kDouble));
+  }
+  std::vector<ProbeResult> results;
+  const torch::Tensor x_all = OneHot(tokens.to(torch::kInt64), num_codes);
+  for (auto& [name, r] : by_embodiment) {
+    if (r.train.empty() || r.test.empty()) continue;
+    ProbeResult res;
+    res.embodiment = name;
+    res.discrete = r.discrete;
+    res.train_pairs = static_cast<int64_t>(r.train.size());
+    res.test_pairs = static_cast<int64_t>(r.test.size());
+    const torch::Tensor xtr = x_all.index_select(0, torch::tensor(r.train, torch::kInt64));
+    const torch::Tensor xte = x_all.index_select(0, torch::tensor(r.test, torch::kInt64));
+    torch::Tensor ytr = torch::stack(r.train_y), yte = torch::stack(r.test_y);
+    if (r.discrete) {
+      // Least squares on one-hot classes, argmax to predict (a linear classifier).
+      const torch::Tensor ctr = ytr.flatten().round().to(torch::kInt64);
+      const torch::Tensor cte = yte.flatten().round().to(torch::kInt64);
+      const int64_t classes = std::max(ctr.max().item<int64_t>(), cte.max().item<int64_t>()) + 1;
+      const torch::Tensor w =
+          Ridge(xtr, torch::one_hot(ctr, classes).to(torch::kDouble), options.ridge);
+      const torch::Tensor pred = xte.matmul(w).argmax(1);
+      res.score = pred.eq(cte).to(torch::kDouble).mean().item<double>();
+      res.baseline = torch::bincount(cte).max().item<double>() / static_cast<double>(cte.numel());
+    } else {
+      const torch::Tensor w = Ridge(xtr, ytr, options.ridge);
+      const torch::Tensor err = (xte.matmul(w) - yte).pow(2).sum(0);
+      const torch::Tensor var = (yte - yte.mean(0)).pow(2).sum(0).clamp_min(1e-12);
+      res.score = (1 - err / var).mean().item<double>();
+    }
+    results.push_back(res);
+  }
+  return results;
+}
+
+}  // namespace anyact::learning::lam

@@ -1,0 +1,48 @@
+#pragma once
+// Do the latent tokens carry the action? A linear probe (ridge regression on one-hot tokens)
+// from a pair's tokens to the true action, fitted on some episodes and scored on held-out ones,
+// per embodiment: accuracy for discrete-step agents, R^2 otherwise (the paper's Table III
+// claim, at small scale). Actions are read here only, never in training or labelling.
+//
+//   std::vector<ProbeResult> r = ProbeTokens(data, tokens, 16);   // tokens: pairs x N codes
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <torch/torch.h>
+
+#include "learning/lam/latent_action_model.h"
+#include "learning/lam/pair_dataset.h"
+
+namespace anyact::learning::lam {
+
+// The tokens of every pair, in eval mode and without gradient.
+struct PairLabels {
+  torch::Tensor ti;  // pairs x N, stage-1 codebook
+  torch::Tensor tc;  // pairs x N, stage-2 codebook (undefined for a stage-1 model)
+  double recon = 0;  // mean feature MSE of the prediction of o_t+k
+};
+PairLabels LabelPairs(LatentActionModel& model, const PairDataset& data,
+                      const WordTokenizer* tokenizer, int64_t batch = 128);
+
+struct ProbeResult {
+  std::string embodiment;
+  bool discrete = false;
+  int64_t train_pairs = 0, test_pairs = 0;
+  double score = 0;     // held-out accuracy (discrete) or mean R^2 over action dimensions
+  double baseline = 0;  // majority class share (discrete) or 0 (R^2 of the mean)
+};
+
+struct ProbeOptions {
+  double ridge = 1e-2;
+  int holdout_every = 5;  // episodes with index % holdout_every == 0 are held out
+};
+
+// tokens: num_pairs x N int64 code ids (one codebook, or several side by side with ids offset
+// so they do not collide), num_codes: the id range. The target of a pair (t, t + k) is the
+// action at t for discrete agents and the mean action over [t, t + k) otherwise.
+std::vector<ProbeResult> ProbeTokens(const PairDataset& data, const torch::Tensor& tokens,
+                                     int64_t num_codes, const ProbeOptions& options = {});
+
+}  // namespace anyact::learning::lam

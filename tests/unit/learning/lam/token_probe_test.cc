@@ -1,0 +1,63 @@
+// The token probe: tokens that encode the action score 1 on held-out episodes, constant tokens
+// score the majority baseline; continuous actions get R^2.
+
+#include "learning/lam/token_probe.h"
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "learning/datasets/hdf5_dataset.h"
+
+namespace anyact::learning::lam {
+namespace {
+
+Demo MakeDemo(const std::string& embodiment, float rate, int steps, int seed) {
+  Demo d;
+  d.embodiment = embodiment;
+  d.control_rate_hz = rate;
+  d.num_steps = steps;
+  d.height = d.width = 4;
+  d.frames.assign(static_cast<size_t>(steps) * 4 * 4 * 3, 0);
+  d.action_dim = 1;
+  for (int t = 0; t < steps; ++t) d.actions.push_back(static_cast<float>((t * 7 + seed) % 4));
+  return d;
+}
+
+TEST(TokenProbeTest, ActionTokensScoreOneConstantTokensScoreTheBaseline) {
+  const std::string path = ::testing::TempDir() + "anyact_probe.hdf5";
+  {
+    auto w = DatasetWriter::Create(path);
+    for (int i = 0; i < 10; ++i) w.Write(MakeDemo("planar_nav", 5, 21, i));
+    for (int i = 0; i < 10; ++i) w.Write(MakeDemo("arm7", 2, 21, i));  // k = 2
+  }
+  const PairDataset data = PairDataset::Load({path}, FramePairParams{}, 4);
+  // Token 0 of each pair: the action at t (nav) or a code of the mean action over [t, t+2).
+  auto tokens = torch::zeros({data.num_pairs(), 4}, torch::kInt64);
+  for (int64_t p = 0; p < data.num_pairs(); ++p) {
+    const LamEpisode& e = data.episodes()[data.EpisodeOf(p)];
+    const FramePair f = data.FramesOf(p);
+    const float a = e.discrete ? e.actions[f.first][0].item<float>()
+                               : e.actions.slice(0, f.first, f.second).sum().item<float>();
+    tokens[p][0] = static_cast<int64_t>(a);  // sums of two actions in 0..3: 0..6
+  }
+  const auto good = ProbeTokens(data, tokens, 8);
+  ASSERT_EQ(good.size(), 2u);
+  for (const ProbeResult& r : good) {
+    EXPECT_EQ(r.test_pairs, 2 * (r.discrete ? 20 : 19)) << r.embodiment;  // episodes 0 and 5
+    EXPECT_GT(r.score, 0.99) << r.embodiment;
+  }
+  const auto none = ProbeTokens(data, torch::zeros_like(tokens), 8);
+  for (const ProbeResult& r : none) {
+    if (r.discrete) {
+      EXPECT_LE(r.score, r.baseline + 1e-9);  // one class for all: at most the majority
+      EXPECT_LT(r.score, 0.5);
+    } else {
+      EXPECT_LT(r.score, 0.05);  // the mean's R^2 is about 0
+    }
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace anyact::learning::lam
