@@ -12,13 +12,14 @@ namespace anyact::tools {
 
 namespace arm = anyact::sim::arm;
 
-void AddArmJobOptions(CLI::App* sub, ArmJobOptions* o) {
+void AddArmJobOptions(CLI::App* sub, ArmJobOptions* o, const std::string& count_flag) {
   sub->add_option("--embodiment", o->embodiments, "arm7, arm6, arm5, hand, or all")
       ->capture_default_str();
   sub->add_option("--suite", o->suites, "spatial, object, goal, long, or all")
       ->capture_default_str();
   sub->add_option("--task", o->tasks, "tasks in the suite (default: all ten)");
-  sub->add_option("--inits", o->inits, "initial states 0..N-1 of each task")->capture_default_str();
+  sub->add_option(count_flag, o->inits, "initial states 0..N-1 of each task")
+      ->capture_default_str();
   sub->add_option("--workers", o->workers, "worker processes")->capture_default_str();
   sub->add_option("--shard", o->shard, "k/n: run every n-th job from k (set for workers)");
 }
@@ -31,11 +32,11 @@ std::vector<ArmJob> ListArmJobs(const ArmJobOptions& o) {
   }
   if (suites == std::vector<std::string>{"all"}) suites = arm::SuiteNames();
   if (o.inits < 1 || o.inits > arm::kInitialStatesPerTask) {
-    throw core::ConfigError("arm jobs", "--inits", std::to_string(o.inits), "must be in 1..50");
+    throw core::ConfigError("arm jobs", "--inits/--demos", std::to_string(o.inits),
+                            "must be in 1..50 (the fixed initial states of a task)");
   }
   if (o.workers < 1 || o.workers > 64) {
-    throw core::ConfigError("arm jobs", "--workers", std::to_string(o.workers),
-                            "must be in 1..64");
+    throw core::ConfigError("arm jobs", "--workers", std::to_string(o.workers), "must be in 1..64");
   }
   std::vector<ArmJob> jobs;
   for (const std::string& e : embodiments) {

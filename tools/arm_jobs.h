@@ -16,14 +16,15 @@ struct ArmJob {
 
 struct ArmJobOptions {
   std::vector<std::string> embodiments{"arm7"};  // or "all"
-  std::vector<std::string> suites{"spatial"};     // or "all"
-  std::vector<int> tasks;                         // empty: all ten
-  int inits = 50;                                 // initial states 0..inits-1 of each task
+  std::vector<std::string> suites{"spatial"};    // or "all"
+  std::vector<int> tasks;                        // empty: all ten
+  int inits = 50;                                // initial states 0..inits-1 of each task
   int workers = 2;
   std::string shard;  // "k/n": this process does jobs k, k+n, ... (set by the parent)
 };
 
-void AddArmJobOptions(CLI::App* sub, ArmJobOptions* o);
+// `count_flag` names the per-task count of initial states (--inits, or --demos for datagen).
+void AddArmJobOptions(CLI::App* sub, ArmJobOptions* o, const std::string& count_flag = "--inits");
 // All jobs, in a fixed order (embodiment, suite, task, init). Throws ConfigError for bad names.
 std::vector<ArmJob> ListArmJobs(const ArmJobOptions& o);
 // The jobs of this process's shard (all of them when there is no shard).

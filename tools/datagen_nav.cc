@@ -90,6 +90,7 @@ void RegisterDatagen(CLI::App& app) {
       ->capture_default_str();
   SetAction(sub, [o] { return Run(*o); });
   RegisterDatagenNav(datagen);
+  RegisterDatagenArm(datagen);
 }
 
 }  // namespace anyact::tools

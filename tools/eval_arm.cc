@@ -37,8 +37,8 @@ void RunJobs(const std::vector<ArmJob>& jobs, bool progress) {
   std::unique_ptr<arm::ArmScene> scene;  // rebuilt when the embodiment or task changes
   int done = 0;
   for (const ArmJob& j : jobs) {
-    if (!scene || scene->robot().design().name != j.embodiment ||
-        scene->task().suite != j.suite || scene->task().id != j.task) {
+    if (!scene || scene->robot().design().name != j.embodiment || scene->task().suite != j.suite ||
+        scene->task().id != j.task) {
       scene = std::make_unique<arm::ArmScene>(arm::ArmDesignByName(j.embodiment),
                                               arm::Task(j.suite, j.task));
     }

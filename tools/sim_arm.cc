@@ -72,7 +72,8 @@ int Run(const SimArmOptions& o) {
     renderer.Render(scene.robot().model(), scene.robot().data(), design.camera, &rgb);
     if (video) writer.write(ToBgr(rgb, o.size));
     const size_t n = r.actions.size() + 1;
-    if (!video && (t * o.sheet) / n != ((t + 1) * o.sheet) / n) frames.push_back(ToBgr(rgb, o.size));
+    if (!video && (t * o.sheet) / n != ((t + 1) * o.sheet) / n)
+      frames.push_back(ToBgr(rgb, o.size));
     if (t < r.actions.size()) (void)scene.robot().Step(r.actions[t]);
   }
   if (!video) {

@@ -16,6 +16,7 @@ void RegisterSim(CLI::App& app);
 void RegisterSimArm(CLI::App* sim);
 void RegisterDatagen(CLI::App& app);
 void RegisterDatagenNav(CLI::App* datagen);
+void RegisterDatagenArm(CLI::App* datagen);
 void RegisterEval(CLI::App& app);
 void RegisterEvalArm(CLI::App* eval);
 void RegisterTrainLam(CLI::App& app);

@@ -187,7 +187,9 @@ void ScriptedExpert::PlanPickPlace(const Skill& s) {
     Go(now.position, last_yaw_, -1, sl, 0.02, 0.2);
     Travel({p[0], p[1], hover}, yaw, -1, 0, s.object);
     Go({p[0], p[1], grasp_z}, yaw, -1, sl, 0.004);
-    Go({p[0], p[1], grasp_z}, yaw, 1, sl, 0.01, 0.5);
+    // Close while easing up a centimetre: holding still would be all no-ops, which the
+    // dataset filter drops (and the replay would then lift before the fingers close).
+    Go({p[0], p[1], grasp_z + 0.01}, yaw, 1, 0.02, 0.003, 0.1);
     Go({p[0], p[1], hover}, yaw, 1, sl, 0.01);
     return;
   }
@@ -219,7 +221,7 @@ void ScriptedExpert::PlanPickPlace(const Skill& s) {
   const double yaw = o.kind == ObjectKind::kBox ? yaw_offset_ : YawOf(now);
   Travel({x, y, release + 0.04}, yaw, 1, grasp_offset_, s.object);
   Go({x, y, release}, yaw, 1, sl, 0.005);
-  Go({x, y, release}, yaw, -1, sl, 0.01, 0.4);
+  Go({x, y, release + 0.01}, yaw, -1, 0.025, 0.003, 0.1);  // open while easing up
   Go({x, y, release + 0.08}, yaw, -1, sl, 0.02);
 }
 

@@ -1,0 +1,190 @@
+// anyact datagen arm: expert demonstrations of the arm suites as the shared HDF5 dataset, the way
+// OpenVLA regenerates LIBERO: run the expert, drop no-op actions, replay the rest from the same
+// initial state with the camera on, and keep the demo only if the replay succeeds. Workers write
+// part files next to the output; a rerun skips the jobs already done (kept or failed), then the
+// parts are merged into the output in job order.
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <set>
+#include <tuple>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "learning/datasets/hdf5_dataset.h"
+#include "sim_clients/mujoco_arm/expert_episode.h"
+#include "sim_clients/mujoco_arm/suites.h"
+#include "tools/arm_jobs.h"
+#include "tools/arm_options.h"
+#include "tools/verbs.h"
+#include "transport/messages.h"
+
+namespace anyact::tools {
+namespace {
+
+namespace arm = anyact::sim::arm;
+namespace fs = std::filesystem;
+
+struct DatagenArmOptions {
+  ArmJobOptions jobs;
+  std::string out;
+  int size = 128;
+  bool shadows = false;
+};
+
+using Key = std::tuple<std::string, std::string, int, int>;  // embodiment, suite, task, init
+
+Key KeyOf(const ArmJob& j) { return {j.embodiment, j.suite, j.task, j.init}; }
+Key KeyOf(const learning::Demo& d) {
+  return {d.embodiment, d.attributes.at("suite"), std::stoi(d.attributes.at("task_id")),
+          std::stoi(d.attributes.at("init_index"))};
+}
+
+std::string PartPath(const std::string& out, int k) { return out + ".part-" + std::to_string(k); }
+
+// Jobs already held by a dataset file (kept demos), and jobs listed in its .failed sidecar.
+void ReadDone(const std::string& path, std::set<Key>* done) {
+  if (fs::exists(path)) {
+    const auto reader = learning::DatasetReader::Open(path);
+    for (int i = 0; i < reader.size(); ++i) done->insert(KeyOf(reader.Read(i)));
+  }
+  std::ifstream failed(path + ".failed");
+  std::string e, s;
+  int t, i;
+  while (failed >> e >> s >> t >> i) done->insert({e, s, t, i});
+}
+
+// A worker: its shard of the jobs not done yet, appended to its part file.
+int RunWorker(const DatagenArmOptions& o, int k) {
+  const std::string part = PartPath(o.out, k);
+  std::set<Key> done;
+  ReadDone(o.out, &done);
+  ReadDone(part, &done);
+  std::vector<ArmJob> todo;
+  for (const ArmJob& j : ShardJobs(ListArmJobs(o.jobs), o.jobs.shard)) {
+    if (!done.count(KeyOf(j))) todo.push_back(j);
+  }
+  if (todo.empty()) return 0;
+  auto writer = fs::exists(part) ? learning::DatasetWriter::Append(part)
+                                 : learning::DatasetWriter::Create(part, {});
+  std::ofstream failed(part + ".failed", std::ios::app);
+  std::unique_ptr<core::Progress> bar;
+  if (k == 0) bar = std::make_unique<core::Progress>("datagen arm (worker 0)", todo.size());
+  std::unique_ptr<arm::ArmScene> scene;
+  std::unique_ptr<arm::OffscreenRenderer> renderer;
+  int n = 0;
+  for (const ArmJob& j : todo) {
+    if (!scene || scene->robot().design().name != j.embodiment || scene->task().suite != j.suite ||
+        scene->task().id != j.task) {
+      renderer.reset();
+      scene = std::make_unique<arm::ArmScene>(arm::ArmDesignByName(j.embodiment),
+                                              arm::Task(j.suite, j.task));
+      renderer = std::make_unique<arm::OffscreenRenderer>(scene->robot().model(),
+                                                          arm::RenderParams{o.size, o.size, o.shadows});
+    }
+    const arm::EpisodeResult r = arm::RunExpertEpisode(scene.get(), j.init);
+    learning::Demo demo;
+    if (r.success) {
+      demo = arm::ReplayAndRecord(scene.get(), j.init, arm::DropNoOps(r.actions), renderer.get());
+    }
+    if (r.success && demo.success) {
+      demo.embodiment_id = msg::EmbodimentIdFromName(demo.embodiment);
+      demo.attributes["expert_steps"] = std::to_string(r.actions.size());
+      writer.Write(demo);
+    } else {
+      // Why it was dropped, for the summary: the expert failed, or its replay without no-ops did.
+      failed << j.embodiment << ' ' << j.suite << ' ' << j.task << ' ' << j.init << ' '
+             << (r.success ? "replay" : "expert") << std::endl;
+    }
+    if (bar) bar->Update(++n);
+  }
+  writer.Close();
+  return 0;
+}
+
+int Run(const DatagenArmOptions& o) {
+  if (o.out.empty()) throw core::ConfigError("datagen arm", "--out", "", "an output file is needed");
+  CheckImageSize(o.size, "datagen arm");
+  if (!o.jobs.shard.empty()) {
+    int k = 0, n = 1;
+    std::sscanf(o.jobs.shard.c_str(), "%d/%d", &k, &n);
+    return RunWorker(o, k);
+  }
+  const std::vector<ArmJob> jobs = ListArmJobs(o.jobs);
+  const auto start = std::chrono::steady_clock::now();
+  if (!RunShards(o.jobs.workers, o.out + ".log")) {
+    std::fprintf(stderr, "datagen arm: a worker failed; rerun the same command to resume\n");
+    return 1;
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // Merge: the existing output and every part, in job order, into a new file, then swap it in.
+  std::vector<std::string> sources;
+  if (fs::exists(o.out)) sources.push_back(o.out);
+  for (int k = 0; k < 64; ++k) {
+    if (fs::exists(PartPath(o.out, k))) sources.push_back(PartPath(o.out, k));
+  }
+  std::vector<std::tuple<Key, int, int>> order;  // key, source, index
+  std::vector<learning::DatasetReader> readers;
+  for (size_t s = 0; s < sources.size(); ++s) {
+    readers.push_back(learning::DatasetReader::Open(sources[s]));
+    for (int i = 0; i < readers.back().size(); ++i) {
+      order.emplace_back(KeyOf(readers.back().Read(i)), static_cast<int>(s), i);
+    }
+  }
+  std::sort(order.begin(), order.end());
+  const std::string tmp = o.out + ".merging";
+  {
+    auto writer = learning::DatasetWriter::Create(
+        tmp, {{"env", "mujoco_arm"}, {"generator", "anyact datagen arm"}});
+    for (const auto& [key, s, i] : order) writer.Write(readers[s].Read(i));
+    writer.Close();
+  }
+  // Failures of this run and earlier ones, by reason.
+  std::map<std::string, int> failures;
+  std::vector<std::string> failed_lines;
+  for (const std::string& src : sources) {
+    std::ifstream in(src + ".failed");
+    std::string line;
+    while (std::getline(in, line)) {
+      failed_lines.push_back(line);
+      ++failures[line.substr(line.rfind(' ') + 1)];
+    }
+  }
+  readers.clear();
+  fs::rename(tmp, o.out);
+  {
+    std::ofstream failed(o.out + ".failed");
+    for (const std::string& line : failed_lines) failed << line << '\n';
+  }
+  for (int k = 0; k < 64; ++k) {
+    fs::remove(PartPath(o.out, k));
+    fs::remove(PartPath(o.out, k) + ".failed");
+    fs::remove(o.out + ".log." + std::to_string(k));
+  }
+  std::printf("datagen arm: %zu jobs, %zu demos kept in %s; dropped %d (expert failed) + %d "
+              "(replay without no-ops failed); %.1f s\n",
+              jobs.size(), order.size(), o.out.c_str(), failures["expert"], failures["replay"],
+              seconds);
+  return 0;
+}
+
+}  // namespace
+
+void RegisterDatagenArm(CLI::App* datagen) {
+  auto* sub = datagen->add_subcommand(
+      "arm", "Expert demonstrations of the arm suites (frames, proprio, actions) as HDF5");
+  auto o = std::make_shared<DatagenArmOptions>();
+  AddArmJobOptions(sub, &o->jobs, "--demos");
+  sub->add_option("--out", o->out, "output HDF5 file (resumed if it exists)")->required();
+  sub->add_option("--size", o->size, "camera image size in pixels")->capture_default_str();
+  sub->add_flag("--shadows", o->shadows, "render with shadows (about 2.5x the cost)");
+  SetAction(sub, [o] { return Run(*o); });
+}
+
+}  // namespace anyact::tools
