@@ -52,7 +52,7 @@ std::string SceneXml(const ArmDesign& d, const std::string& objects) {
   return fmt::format(R"(
 <mujoco model="{name}">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.002"/>
+  <option timestep="0.002" cone="elliptic" impratio="10"/>
   <size nconmax="400" njmax="2000"/>
   <visual><global offwidth="224" offheight="224"/><quality shadowsize="1024" offsamples="0"/></visual>
   <default>

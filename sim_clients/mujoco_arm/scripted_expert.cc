@@ -178,7 +178,9 @@ void ScriptedExpert::PlanPickPlace(const Skill& s) {
   const double sl = params_.slow_speed;
   if (phase_ == 0) {
     const double yaw = ChooseGraspYaw(*scene_, o);
-    grasp_offset_ = std::max(0.012, height - 0.035);
+    // As low as the palm allows (it sits 5.5 cm above the fingertips): tall bottles held high
+    // swing out of the fingers.
+    grasp_offset_ = std::max(0.012, height - 0.05);
     const double grasp_z = bottom + grasp_offset_;
     const double hover = std::max(grasp_z + 0.08, bottom + height + 0.05);
     start_z_ = p[2];
@@ -216,11 +218,12 @@ void ScriptedExpert::PlanPickPlace(const Skill& s) {
     if (drop) surface = c[2] + size[2] + 0.005;  // fingertips clear the rim
   }
   x += s.dx, y += s.dy;
-  const double release = drop ? surface + 0.012 : surface + 0.012 + grasp_offset_;
+  // Let go 6 mm above the surface: higher and tall things topple when they land.
+  const double release = drop ? surface + 0.012 : surface + 0.006 + grasp_offset_;
   // Boxes go down square to the world (into compartments); the rest keep the grasp's yaw.
   const double yaw = o.kind == ObjectKind::kBox ? yaw_offset_ : YawOf(now);
   Travel({x, y, release + 0.04}, yaw, 1, grasp_offset_, s.object);
-  Go({x, y, release}, yaw, 1, sl, 0.005);
+  Go({x, y, release}, yaw, 1, sl / 2, 0.008);
   Go({x, y, release + 0.01}, yaw, -1, 0.025, 0.003, 0.1);  // open while easing up
   Go({x, y, release + 0.08}, yaw, -1, sl, 0.02);
 }
@@ -390,16 +393,22 @@ std::vector<double> ScriptedExpert::Act() {
       core::LogDebug("expert: reached {:.3f} {:.3f} {:.3f} grip {}", w.position[0], w.position[1],
                      w.position[2], w.grip);
       queue_.pop_front();
-      steps_on_waypoint_ = held_steps_ = 0;
+      steps_on_waypoint_ = held_steps_ = yaw_wait_steps_ = 0;
       continue;
     }
     if (reached) ++held_steps_;
+    // In place but the yaw lags (a wrist at its limit): after a second, go on without it.
+    if (std::sqrt(err) < w.tolerance && !reached && ++yaw_wait_steps_ * dt > 1.0) {
+      queue_.pop_front();
+      steps_on_waypoint_ = held_steps_ = yaw_wait_steps_ = 0;
+      continue;
+    }
     if (++steps_on_waypoint_ * dt > kWaypointTimeout + w.hold) {
       core::LogDebug("expert: gave up on {:.3f} {:.3f} {:.3f} at {:.3f} {:.3f} {:.3f}",
                      w.position[0], w.position[1], w.position[2], pose.position[0],
                      pose.position[1], pose.position[2]);
       queue_.pop_front();
-      steps_on_waypoint_ = held_steps_ = 0;
+      steps_on_waypoint_ = held_steps_ = yaw_wait_steps_ = 0;
       continue;
     }
     return robot.ActionToward(w.position, w.yaw, w.grip, w.speed * dt);

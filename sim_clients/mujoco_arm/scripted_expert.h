@@ -58,7 +58,7 @@ class ScriptedExpert {
   std::deque<Waypoint> queue_;
   int skill_ = 0, phase_ = 0, retries_ = 0;
   bool planned_ = false;  // queue_ holds the current phase's waypoints
-  int steps_on_waypoint_ = 0, held_steps_ = 0;
+  int steps_on_waypoint_ = 0, held_steps_ = 0, yaw_wait_steps_ = 0;
   double start_z_ = 0;       // of the object being picked
   double grasp_offset_ = 0;  // grip site above the held object's bottom
   double yaw_offset_ = 0;    // gripper yaw minus the held object's yaw

@@ -13,7 +13,9 @@ std::vector<TaskSpec> SpatialSuite() {
   const Placement between = At(-0.06, -0.035), next_to_ramekin = At(0.04, -0.06),
                   center = At(-0.07, 0.04), next_to_box = At(-0.18, 0.17),
                   next_to_plate = At(-0.26, -0.1);
-  const Placement on_cabinet = InRegion("wooden_cabinet_1_top_side", 0.01);
+  // On the cabinet: its front half, within every arm's reach.
+  Placement on_cabinet = InRegion("wooden_cabinet_1_top_side", 0.01);
+  on_cabinet.x0 = -0.07, on_cabinet.x1 = -0.05;
   const Placement on_stove = InRegion("flat_stove_1_cook_region", 0.01);
   struct Variant {
     const char* name;
