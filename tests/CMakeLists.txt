@@ -78,6 +78,7 @@ anyact_test(mujoco_arm_unit_test
           unit/sim_clients/mujoco_arm/arm_robot_test.cc
           unit/sim_clients/mujoco_arm/predicates_test.cc
           unit/sim_clients/mujoco_arm/arm_scene_test.cc
+          unit/sim_clients/mujoco_arm/expert_episode_test.cc
   LIBS anyact_mujoco_arm
   LABELS unit)
 add_executable(mujoco_arm_bench bench/mujoco_arm_bench.cc)

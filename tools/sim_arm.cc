@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -25,7 +26,8 @@ struct SimArmOptions {
   std::string render = "arm.png";
   int size = 224;
   bool shadows = true;
-  int sheet = 0;  // > 0: a contact sheet of that many frames of the expert's rollout
+  int sheet = 0;            // > 0: a contact sheet of that many frames of the expert's rollout
+  bool all_suites = false;  // the task's initial state in every suite, side by side
 };
 
 cv::Mat ToBgr(const std::vector<uint8_t>& rgb, int size) {
@@ -38,6 +40,24 @@ cv::Mat ToBgr(const std::vector<uint8_t>& rgb, int size) {
 int Run(const SimArmOptions& o) {
   CheckImageSize(o.size, "sim arm");
   const arm::ArmDesign& design = arm::ArmDesignByName(o.task.embodiment);
+  if (o.all_suites) {
+    std::vector<cv::Mat> views;
+    std::vector<uint8_t> rgb;
+    for (const std::string& suite : arm::SuiteNames()) {
+      arm::ArmScene scene(design, arm::Task(suite, o.task.task));
+      arm::OffscreenRenderer renderer(scene.robot().model(), {o.size, o.size, o.shadows});
+      scene.Reset(o.init);
+      for (int i = 0; i < arm::kSettleSteps; ++i) (void)scene.robot().Step(scene.robot().NoOp());
+      renderer.Render(scene.robot().model(), scene.robot().data(), design.camera, &rgb);
+      views.push_back(ToBgr(rgb, o.size));
+    }
+    cv::Mat row;
+    cv::hconcat(views, row);
+    if (!cv::imwrite(o.render, row)) throw core::RuntimeError("cannot write " + o.render);
+    std::printf("wrote task %d of spatial, object, goal and long on %s to %s\n", o.task.task,
+                design.name.c_str(), o.render.c_str());
+    return 0;
+  }
   const arm::TaskSpec& task = arm::Task(o.task.suite, o.task.task);
   if (o.init < 0 || o.init >= arm::kInitialStatesPerTask) {
     throw core::ConfigError("sim arm", "--init", std::to_string(o.init), "must be in 0..49");
@@ -104,6 +124,7 @@ void RegisterSimArm(CLI::App* sim) {
   sub->add_option("--size", o->size, "image size in pixels")->capture_default_str();
   sub->add_flag("!--no-shadows", o->shadows, "render without shadows");
   sub->add_option("--sheet", o->sheet, "with a .png: that many frames of the expert's rollout");
+  sub->add_flag("--all-suites", o->all_suites, "the task's start in all four suites, side by side");
   SetAction(sub, [o] { return Run(*o); });
 }
 

@@ -57,8 +57,8 @@ ArmDesign Arm7() {
               Hinge('z', {0, 0, 0.08}, -2.9, 2.9, "")};
   d.home_seed = {0.0, 0.35, 0.0, 1.85, 0.0, 0.94, 0.0};
   d.camera = "agentview";
-  d.camera_xml =
-      R"(<camera name="agentview" pos="0.75 0 0.85" xyaxes="0 1 0 -0.574 0 0.819" fovy="65"/>)";
+  // In front of the table facing the robot, as LIBERO's agentview.
+  d.camera_xml = LookAtCamera("agentview", {0.5, 0.0, 0.8}, {-0.12, 0, 0.0}, 55);
   d.control_rate_hz = 20;
   d.action_space = ActionSpace::kDeltaPose;
   return d;

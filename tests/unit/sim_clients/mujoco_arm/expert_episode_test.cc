@@ -1,0 +1,71 @@
+// The scripted expert under LIBERO's protocol on every embodiment: it solves a task, two runs
+// from the same initial state end in the same state hash, OpenVLA's no-op filter keeps what it
+// should, and the filtered replay records a demo whose sizes match the embodiment.
+
+#include <gtest/gtest.h>
+
+#include "sim_clients/mujoco_arm/expert_episode.h"
+#include "sim_clients/mujoco_arm/suites.h"
+
+namespace anyact::sim::arm {
+namespace {
+
+class ExpertEpisodeTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ExpertEpisodeTest, SolvesATaskAndTheSameInitialStateGivesTheSameFinalHash) {
+  ArmScene scene(ArmDesignByName(GetParam()), Task("spatial", 0));
+  const EpisodeResult a = RunExpertEpisode(&scene, 7);
+  EXPECT_TRUE(a.success) << GetParam() << " in " << a.steps << " steps";
+  EXPECT_LE(a.steps, StepLimit("spatial", ArmDesignByName(GetParam()).control_rate_hz));
+  ArmScene other(ArmDesignByName(GetParam()), Task("spatial", 0));
+  RunExpertEpisode(&other, 3);  // a different episode in between changes nothing
+  const EpisodeResult b = RunExpertEpisode(&other, 7);
+  EXPECT_EQ(a.final_hash, b.final_hash);
+  EXPECT_EQ(a.steps, b.steps);
+  const EpisodeResult c = RunExpertEpisode(&other, 8);
+  EXPECT_NE(a.final_hash, c.final_hash);
+}
+
+TEST_P(ExpertEpisodeTest, FilteredReplayRecordsADemoOfTheEmbodimentsShape) {
+  const ArmDesign& design = ArmDesignByName(GetParam());
+  ArmScene scene(design, Task("spatial", 0));
+  const EpisodeResult r = RunExpertEpisode(&scene, 2);
+  ASSERT_TRUE(r.success);
+  const std::vector<Action> kept = DropNoOps(r.actions);
+  EXPECT_LE(kept.size(), r.actions.size());
+  OffscreenRenderer renderer(scene.robot().model(), {32, 32, false});
+  const learning::Demo d = ReplayAndRecord(&scene, 2, kept, &renderer);
+  EXPECT_TRUE(d.success);
+  EXPECT_GT(d.num_steps, 20);
+  EXPECT_EQ(d.embodiment, design.name);
+  EXPECT_EQ(d.camera, design.camera);
+  EXPECT_EQ(d.action_dim, ActionDim(design));
+  EXPECT_EQ(d.actions.size(), static_cast<size_t>(d.num_steps * d.action_dim));
+  EXPECT_EQ(d.frames.size(), static_cast<size_t>(d.num_steps) * 32 * 32 * 3);
+  EXPECT_EQ(d.proprio.size(), static_cast<size_t>(d.num_steps) * 8);
+  EXPECT_EQ(d.control_rate_hz, static_cast<float>(design.control_rate_hz));
+  EXPECT_EQ(d.attributes.at("actions_used"), design.actions_recorded ? "true" : "false");
+  EXPECT_EQ(d.instruction, Task("spatial", 0).instruction);
+}
+
+INSTANTIATE_TEST_SUITE_P(Embodiments, ExpertEpisodeTest,
+                         ::testing::Values("arm7", "arm6", "arm5", "hand"));
+
+TEST(NoOpFilterTest, DropsStillActionsUnlessTheGripperChanges) {
+  const std::vector<Action> actions = {
+      {0, 0, 0, 0, 0, 0, -1},     // first and still: dropped
+      {0.2, 0, 0, 0, 0, 0, -1},   // moves: kept
+      {0, 0, 0, 0, 0, 0, -1},     // still, gripper as before: dropped
+      {0, 0, 0, 0, 0, 0, 1},      // still but the gripper closes: kept
+      {0, 0, 5e-5, 0, 0, 0, 1},   // under 1e-4: dropped
+      {0, 0, 2e-4, 0, 0, 0, 1}};  // over: kept
+  const std::vector<Action> kept = DropNoOps(actions);
+  ASSERT_EQ(kept.size(), 3u);
+  EXPECT_EQ(kept[0], actions[1]);
+  EXPECT_EQ(kept[1], actions[3]);
+  EXPECT_EQ(kept[2], actions[5]);
+  EXPECT_TRUE(IsNoOp({0, 0, 0, 0, 0, -1}, nullptr));
+}
+
+}  // namespace
+}  // namespace anyact::sim::arm
