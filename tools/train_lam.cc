@@ -57,6 +57,8 @@ void Validate(const TrainLamOptions& o) {
     throw core::ConfigError(src, "--variant", o.variant, "must be univla or genie");
   if (o.variant == "genie" && o.stage == 2)
     throw core::ConfigError(src, "--variant", o.variant, "the Genie-style model has one stage");
+  if (o.stage == 2 && !o.backbone.empty())
+    throw core::ConfigError(src, "--backbone", o.backbone, "stage 2 uses the stage-1 backbone");
   if (o.stage == 2 && o.init.empty() && !o.resume)
     throw core::ConfigError(src, "--init", "", "stage 2 starts from a stage-1 --out folder");
   for (const auto& [key, v] : {std::pair{"--steps", o.steps},
@@ -171,16 +173,28 @@ int Run(const TrainLamOptions& o) {
   const bool resuming = o.resume && fs::exists(out / "checkpoint.pt");
   const fs::path init = resuming ? out : fs::path(o.init);
 
-  // The backbone decides the frame size: a given file, the stage-1 folder's, or pretrained here.
+  // Stage 2 starts from a language-conditioned stage-1 model: checked before any data is read.
+  LatentActionModel stage1{nullptr};
+  if (o.stage == 2 && !resuming) {
+    stage1 = LoadLam((init / "lam.pt").string());
+    if (stage1->options().stage != 1 || !stage1->options().language)
+      throw core::ConfigError("train lam", "--init", o.init, "is not a stage-1 UniVLA model");
+  }
+
+  // The backbone decides the frame size. Stage 2 and a resumed run keep the folder's backbone
+  // (the features must be those the model was trained on); stage 1 takes --backbone or
+  // pretrains one here.
   std::unique_ptr<Backbone> backbone;
   const fs::path backbone_file = out / "backbone.pt";
-  if (!o.backbone.empty()) {
-    backbone = LoadBackbone(o.backbone);
-    if (fs::path(o.backbone) != backbone_file)
-      fs::copy_file(o.backbone, backbone_file, fs::copy_options::overwrite_existing);
-  } else if (resuming || o.stage == 2) {
-    if (init != out)
-      fs::copy_file(init / "backbone.pt", backbone_file, fs::copy_options::overwrite_existing);
+  auto copy_backbone = [&](const fs::path& from) {
+    if (!fs::exists(backbone_file) || !fs::equivalent(from, backbone_file))
+      fs::copy_file(from, backbone_file, fs::copy_options::overwrite_existing);
+  };
+  if (resuming || o.stage == 2) {
+    copy_backbone(init / "backbone.pt");
+    backbone = LoadBackbone(backbone_file.string());
+  } else if (!o.backbone.empty()) {
+    copy_backbone(o.backbone);
     backbone = LoadBackbone(backbone_file.string());
   }
   const int64_t image_size = backbone ? backbone->image_size() : PatchBackboneOptions{}.image_size;
@@ -223,10 +237,7 @@ int Run(const TrainLamOptions& o) {
           "the checkpoint in --out is stage " + std::to_string(model->options().stage));
     }
   } else if (o.stage == 2) {
-    LatentActionModel s1 = LoadLam((init / "lam.pt").string());
-    if (s1->options().stage != 1 || !s1->options().language)
-      throw core::ConfigError("train lam", "--init", o.init, "is not a stage-1 UniVLA model");
-    model = MakeStage2(s1);
+    model = MakeStage2(stage1);
   } else {
     LamOptions lo;
     lo.language = language;
@@ -279,8 +290,9 @@ int Run(const TrainLamOptions& o) {
   auto window_start = start;
   const int64_t first_step = step;
   {
-    core::Progress progress("train lam stage " + std::to_string(mo.stage), o.steps);
-    progress.Update(step);
+    // Counts this run's steps only, so the rate and eta stay right after --resume.
+    core::Progress progress("train lam stage " + std::to_string(mo.stage),
+                            std::max<int64_t>(o.steps - first_step, 0));
     while (step < o.steps) {
       ++step;
       const double lr =
@@ -311,7 +323,7 @@ int Run(const TrainLamOptions& o) {
         window_start = now;
       }
       if (step % o.checkpoint_every == 0) checkpoint(step);
-      progress.Update(step);
+      progress.Update(step - first_step);
     }
   }
   const double wall =
