@@ -29,6 +29,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_package(CycloneDDS REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 enable_testing()
 include(cmake/AnyactTest.cmake)

@@ -79,8 +79,10 @@ anyact_test(mujoco_arm_unit_test
           unit/sim_clients/mujoco_arm/predicates_test.cc
           unit/sim_clients/mujoco_arm/arm_scene_test.cc
           unit/sim_clients/mujoco_arm/expert_episode_test.cc
-  LIBS anyact_mujoco_arm
+          unit/sim_clients/mujoco_arm/embodiment_spec_test.cc
+  LIBS anyact_mujoco_arm yaml-cpp
   LABELS unit)
+target_compile_definitions(mujoco_arm_unit_test PRIVATE ANYACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(mujoco_arm_bench bench/mujoco_arm_bench.cc)
 target_link_libraries(mujoco_arm_bench PRIVATE anyact_mujoco_arm benchmark::benchmark)
 set_target_properties(mujoco_arm_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

@@ -29,6 +29,8 @@ class IkController {
   IkController(const mjModel* model, const std::string& site,
                const std::vector<std::string>& joints, const IkParams& params = {});
   ~IkController();
+  IkController(const IkController&) = delete;
+  IkController& operator=(const IkController&) = delete;
 
   Pose3 SitePose(const mjData* data) const;
   // Writes joint position targets that move the site towards `target` into data->ctrl.

@@ -1,63 +1,73 @@
-// Throughput of the MuJoCo arm: physics steps, control steps (IK + 25 physics steps at 20 Hz)
-// and offscreen frames on the CPU. Run: build/bench/mujoco_arm_bench
+// Throughput of the arm simulators per embodiment, in LIBERO-Spatial task 0's scene: physics
+// steps, control steps (the action space's controller + one control period of physics), and
+// offscreen frames from the embodiment's camera. Run: build/bench/mujoco_arm_bench
+
+#include <memory>
 
 #include <benchmark/benchmark.h>
 
-#include "sim_clients/mujoco_arm/arm_robot.h"
-#include "sim_clients/mujoco_arm/ik_controller.h"
-#include "sim_clients/mujoco_arm/mujoco_model.h"
+#include "sim_clients/mujoco_arm/arm_scene.h"
 #include "sim_clients/mujoco_arm/offscreen_renderer.h"
+#include "sim_clients/mujoco_arm/suites.h"
 
 namespace anyact::sim::arm {
 namespace {
 
-const std::vector<std::string> kJoints = {"j1", "j2", "j3", "j4", "j5", "j6", "j7"};
+const char* kArms[] = {"arm7", "arm6", "arm5", "hand"};
 
-struct Scene {
-  Scene()
-      : robot(ArmDesignByName("arm7"),
-              "<body pos='0.05 0.1 0.03'><freejoint/><geom type='box' "
-              "size='0.03 0.03 0.03' rgba='0.9 0.1 0.1 1'/></body>"),
-        model(robot.model()),
-        data(robot.data()) {}
-  ArmRobot robot;
-  const mjModel* model;
-  mjData* data;
-};
+std::unique_ptr<ArmScene> MakeScene(benchmark::State& state) {
+  const char* name = kArms[state.range(0)];
+  state.SetLabel(name);
+  auto scene = std::make_unique<ArmScene>(ArmDesignByName(name), Task("spatial", 0));
+  scene->Reset(0);
+  for (int i = 0; i < kSettleSteps; ++i) (void)scene->robot().Step(scene->robot().NoOp());
+  return scene;
+}
 
 void BM_PhysicsStep(benchmark::State& state) {
-  Scene s;
-  for (auto _ : state) mj_step(s.model, s.data);
+  auto owned = MakeScene(state);
+  ArmScene& scene = *owned;
+  for (auto _ : state) mj_step(scene.robot().model(), scene.robot().data());
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_PhysicsStep);
+BENCHMARK(BM_PhysicsStep)->DenseRange(0, 3);
 
-void BM_ControlStep20Hz(benchmark::State& state) {
-  Scene s;
-  IkController ik(s.model, "grip", kJoints);
-  Pose3 target = ik.SitePose(s.data);
-  target.position[0] += 0.05;
+void BM_ControlStep(benchmark::State& state) {
+  auto owned = MakeScene(state);
+  ArmScene& scene = *owned;
+  ArmRobot& robot = scene.robot();
+  const Pose3 home = robot.GripperPose();
+  int i = 0;
   for (auto _ : state) {
-    ik.Solve(s.data, target, s.data);
-    for (int i = 0; i < 25; ++i) mj_step(s.model, s.data);
+    // Back and forth 10 cm along y, so the controller always has work.
+    const double y = (i++ / 20) % 2 ? 0.05 : -0.05;
+    auto a = robot.ActionToward({home.position[0], y, home.position[2]}, 0, -1, 0.01);
+    benchmark::DoNotOptimize(robot.Step(a));
   }
   state.SetItemsProcessed(state.iterations());
+  state.counters["control_hz"] = robot.design().control_rate_hz;
 }
-BENCHMARK(BM_ControlStep20Hz);
+BENCHMARK(BM_ControlStep)->DenseRange(0, 3);
 
 void BM_Render(benchmark::State& state) {
-  Scene s;
-  const int size = static_cast<int>(state.range(0));
-  OffscreenRenderer renderer(s.model, {size, size, state.range(1) != 0});
+  auto owned = MakeScene(state);
+  ArmScene& scene = *owned;
+  const int size = static_cast<int>(state.range(1));
+  OffscreenRenderer renderer(scene.robot().model(), {size, size, state.range(2) != 0});
   std::vector<uint8_t> rgb;
+  const std::string camera = scene.robot().design().camera;
   for (auto _ : state) {
-    renderer.Render(s.model, s.data, "agentview", &rgb);
+    renderer.Render(scene.robot().model(), scene.robot().data(), camera, &rgb);
     benchmark::DoNotOptimize(rgb.data());
   }
   state.SetItemsProcessed(state.iterations());
 }
 // llvmpipe renders on its own threads: wall time is the cost.
-BENCHMARK(BM_Render)->Args({128, 0})->Args({224, 0})->Args({128, 1})->UseRealTime();
+BENCHMARK(BM_Render)
+    ->ArgsProduct({{0, 1, 2, 3}, {128}, {0}})
+    ->Args({0, 224, 0})
+    ->Args({0, 128, 1})
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace anyact::sim::arm
