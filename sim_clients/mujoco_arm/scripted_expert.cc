@@ -180,7 +180,7 @@ void ScriptedExpert::PlanPickPlace(const Skill& s) {
     const double yaw = ChooseGraspYaw(*scene_, o);
     // As low as the palm allows (it sits 5.5 cm above the fingertips): tall bottles held high
     // swing out of the fingers.
-    grasp_offset_ = std::max(0.012, height - 0.05);
+    grasp_offset_ = std::max(std::min(0.012, height / 3), height - 0.05);
     const double grasp_z = bottom + grasp_offset_;
     const double hover = std::max(grasp_z + 0.08, bottom + height + 0.05);
     start_z_ = p[2];
@@ -189,9 +189,9 @@ void ScriptedExpert::PlanPickPlace(const Skill& s) {
     Go(now.position, last_yaw_, -1, sl, 0.02, 0.2);
     Travel({p[0], p[1], hover}, yaw, -1, 0, s.object);
     Go({p[0], p[1], grasp_z}, yaw, -1, sl, 0.004);
-    // Close while easing up a centimetre: holding still would be all no-ops, which the
+    // Close while easing up 3 mm: holding still would be all no-ops, which the
     // dataset filter drops (and the replay would then lift before the fingers close).
-    Go({p[0], p[1], grasp_z + 0.01}, yaw, 1, 0.02, 0.003, 0.1);
+    Go({p[0], p[1], grasp_z + 0.003}, yaw, 1, 0.01, 0.002, 0.1);
     Go({p[0], p[1], hover}, yaw, 1, sl, 0.01);
     return;
   }
@@ -220,8 +220,14 @@ void ScriptedExpert::PlanPickPlace(const Skill& s) {
   x += s.dx, y += s.dy;
   // Let go 6 mm above the surface: higher and tall things topple when they land.
   const double release = drop ? surface + 0.012 : surface + 0.006 + grasp_offset_;
-  // Boxes go down square to the world (into compartments); the rest keep the grasp's yaw.
-  const double yaw = o.kind == ObjectKind::kBox ? yaw_offset_ : YawOf(now);
+  // Boxes go down square to the world (into compartments); a mug set beside another at an
+  // offset turns its handle across the offset, clear of its neighbour (either way round: the
+  // gripper may turn the shorter way, by pi); the rest keep the grasp's yaw.
+  double yaw = YawOf(now);
+  if (o.kind == ObjectKind::kBox) yaw = yaw_offset_;
+  if (o.kind == ObjectKind::kMug && std::hypot(s.dx, s.dy) > 0) {
+    yaw = std::atan2(s.dy, s.dx) + kPi / 2 + yaw_offset_;
+  }
   Travel({x, y, release + 0.04}, yaw, 1, grasp_offset_, s.object);
   Go({x, y, release}, yaw, 1, sl / 2, 0.008);
   Go({x, y, release + 0.01}, yaw, -1, 0.025, 0.003, 0.1);  // open while easing up
