@@ -84,8 +84,8 @@ int RunWorker(const DatagenArmOptions& o, int k) {
       renderer.reset();
       scene = std::make_unique<arm::ArmScene>(arm::ArmDesignByName(j.embodiment),
                                               arm::Task(j.suite, j.task));
-      renderer = std::make_unique<arm::OffscreenRenderer>(scene->robot().model(),
-                                                          arm::RenderParams{o.size, o.size, o.shadows});
+      renderer = std::make_unique<arm::OffscreenRenderer>(
+          scene->robot().model(), arm::RenderParams{o.size, o.size, o.shadows});
     }
     const arm::EpisodeResult r = arm::RunExpertEpisode(scene.get(), j.init);
     learning::Demo demo;
@@ -108,7 +108,8 @@ int RunWorker(const DatagenArmOptions& o, int k) {
 }
 
 int Run(const DatagenArmOptions& o) {
-  if (o.out.empty()) throw core::ConfigError("datagen arm", "--out", "", "an output file is needed");
+  if (o.out.empty())
+    throw core::ConfigError("datagen arm", "--out", "", "an output file is needed");
   CheckImageSize(o.size, "datagen arm");
   if (!o.jobs.shard.empty()) {
     int k = 0, n = 1;
@@ -167,10 +168,10 @@ int Run(const DatagenArmOptions& o) {
     fs::remove(PartPath(o.out, k) + ".failed");
     fs::remove(o.out + ".log." + std::to_string(k));
   }
-  std::printf("datagen arm: %zu jobs, %zu demos kept in %s; dropped %d (expert failed) + %d "
-              "(replay without no-ops failed); %.1f s\n",
-              jobs.size(), order.size(), o.out.c_str(), failures["expert"], failures["replay"],
-              seconds);
+  std::printf(
+      "datagen arm: %zu jobs, %zu demos kept in %s; dropped %d (expert failed) + %d "
+      "(replay without no-ops failed); %.1f s\n",
+      jobs.size(), order.size(), o.out.c_str(), failures["expert"], failures["replay"], seconds);
   return 0;
 }
 

@@ -52,13 +52,12 @@ INSTANTIATE_TEST_SUITE_P(Embodiments, ExpertEpisodeTest,
                          ::testing::Values("arm7", "arm6", "arm5", "hand"));
 
 TEST(NoOpFilterTest, DropsStillActionsUnlessTheGripperChanges) {
-  const std::vector<Action> actions = {
-      {0, 0, 0, 0, 0, 0, -1},     // first and still: dropped
-      {0.2, 0, 0, 0, 0, 0, -1},   // moves: kept
-      {0, 0, 0, 0, 0, 0, -1},     // still, gripper as before: dropped
-      {0, 0, 0, 0, 0, 0, 1},      // still but the gripper closes: kept
-      {0, 0, 5e-5, 0, 0, 0, 1},   // under 1e-4: dropped
-      {0, 0, 2e-4, 0, 0, 0, 1}};  // over: kept
+  const std::vector<Action> actions = {{0, 0, 0, 0, 0, 0, -1},    // first and still: dropped
+                                       {0.2, 0, 0, 0, 0, 0, -1},  // moves: kept
+                                       {0, 0, 0, 0, 0, 0, -1},  // still, gripper as before: dropped
+                                       {0, 0, 0, 0, 0, 0, 1},  // still but the gripper closes: kept
+                                       {0, 0, 5e-5, 0, 0, 0, 1},   // under 1e-4: dropped
+                                       {0, 0, 2e-4, 0, 0, 0, 1}};  // over: kept
   const std::vector<Action> kept = DropNoOps(actions);
   ASSERT_EQ(kept.size(), 3u);
   EXPECT_EQ(kept[0], actions[1]);
