@@ -91,8 +91,13 @@ std::vector<ProbeResult> ProbeTokens(const PairDataset& data, const torch::Tenso
     } else {
       const torch::Tensor w = Ridge(xtr, ytr, options.ridge);
       const torch::Tensor err = (xte.matmul(w) - yte).pow(2).sum(0);
-      const torch::Tensor var = (yte - yte.mean(0)).pow(2).sum(0).clamp_min(1e-12);
-      res.score = (1 - err / var).mean().item<double>();
+      // Dimensions constant on the held-out episodes have no R^2 (1 - 0/0): left out of the mean.
+      const torch::Tensor var = (yte - yte.mean(0)).pow(2).sum(0);
+      const torch::Tensor varying = var > 1e-9;
+      res.score =
+          varying.any().item<bool>()
+              ? (1 - err.masked_select(varying) / var.masked_select(varying)).mean().item<double>()
+              : 0.0;
     }
     results.push_back(res);
   }
