@@ -72,6 +72,13 @@ anyact_test(tools_datagen_nav_test
 target_compile_definitions(tools_datagen_nav_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
 add_dependencies(tools_datagen_nav_test anyact)
 
+anyact_test(tools_datagen_arm_test
+  SOURCES integration/tools/datagen_arm_test.cc
+  LIBS anyact_datasets anyact_core
+  LABELS integration TIMEOUT 600)
+target_compile_definitions(tools_datagen_arm_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
+add_dependencies(tools_datagen_arm_test anyact)
+
 anyact_test(mujoco_arm_unit_test
   SOURCES unit/sim_clients/mujoco_arm/ik_controller_test.cc
           unit/sim_clients/mujoco_arm/offscreen_renderer_test.cc

@@ -117,6 +117,14 @@ int Run(const DatagenArmOptions& o) {
     return RunWorker(o, k);
   }
   const std::vector<ArmJob> jobs = ListArmJobs(o.jobs);
+  std::set<Key> done;
+  ReadDone(o.out, &done);
+  for (int k = 0; k < 64; ++k) ReadDone(PartPath(o.out, k), &done);
+  int already = 0;
+  for (const ArmJob& j : jobs) already += done.count(KeyOf(j)) ? 1 : 0;
+  if (already > 0) {
+    std::printf("datagen arm: resuming, %d of %zu jobs were already done\n", already, jobs.size());
+  }
   const auto start = std::chrono::steady_clock::now();
   if (!RunShards(o.jobs.workers, o.out + ".log")) {
     std::fprintf(stderr, "datagen arm: a worker failed; rerun the same command to resume\n");

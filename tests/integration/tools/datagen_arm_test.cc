@@ -1,0 +1,62 @@
+// `anyact datagen arm` as a user runs it, with two worker processes: the dataset holds one demo
+// per initial state in job order, with the embodiment's shapes, and a second run with more demos
+// resumes (the first demos are kept bit for bit, only the new ones are generated).
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include <gtest/gtest.h>
+
+#include "core/subprocess.h"
+#include "learning/datasets/hdf5_dataset.h"
+
+namespace anyact::tools {
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(DatagenArmTest, WritesFilteredDemosAcrossWorkersAndResumes) {
+  const std::string dir = ::testing::TempDir() + "anyact_datagen_arm";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/hand_spatial0.h5";
+  std::vector<float> first_actions;
+  for (const char* demos : {"2", "3"}) {
+    auto datagen = core::Subprocess::Start(
+        {ANYACT_BIN, "datagen", "arm", "--embodiment", "hand", "--suite", "spatial", "--task", "0",
+         "--demos", demos, "--workers", "2", "--size", "32", "--out", file},
+        dir + "/datagen.txt");
+    ASSERT_EQ(datagen.Wait(300s), 0);
+    const learning::DatasetReader reader = learning::DatasetReader::Open(file);
+    if (first_actions.empty()) {
+      ASSERT_EQ(reader.size(), 2);
+      first_actions = reader.Read(1).actions;
+    }
+  }
+  const learning::DatasetReader reader = learning::DatasetReader::Open(file);
+  ASSERT_EQ(reader.size(), 3);
+  for (int i = 0; i < 3; ++i) {
+    const learning::Demo d = reader.Read(i);
+    EXPECT_EQ(d.attributes.at("init_index"), std::to_string(i));  // merged in job order
+    EXPECT_EQ(d.embodiment, "hand");
+    EXPECT_EQ(d.camera, "handview");
+    EXPECT_EQ(d.action_dim, 5);
+    EXPECT_EQ(d.proprio_dim, 8);
+    EXPECT_EQ(d.frames.size(), static_cast<size_t>(d.num_steps) * 32 * 32 * 3);
+    EXPECT_EQ(d.attributes.at("actions_used"), "false");
+    EXPECT_NE(d.embodiment_id, 0u);
+    EXPECT_TRUE(d.success);
+  }
+  EXPECT_EQ(reader.Read(1).actions, first_actions);
+  std::ifstream log(dir + "/datagen.txt");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("resuming, 2 of 3 jobs were already done"), std::string::npos) << text;
+  // No part files are left behind.
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().string().find(".part-"), std::string::npos) << entry.path();
+  }
+}
+
+}  // namespace
+}  // namespace anyact::tools
