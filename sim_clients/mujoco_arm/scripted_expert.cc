@@ -188,10 +188,10 @@ void ScriptedExpert::PlanPickPlace(const Skill& s) {
     // Open where it is first (a retry may start holding nothing).
     Go(now.position, last_yaw_, -1, sl, 0.02, 0.2);
     Travel({p[0], p[1], hover}, yaw, -1, 0, s.object);
-    Go({p[0], p[1], grasp_z}, yaw, -1, sl, 0.004);
+    Go({p[0], p[1], grasp_z}, yaw, -1, sl, 0.006);
     // Close while easing up 3 mm: holding still would be all no-ops, which the
     // dataset filter drops (and the replay would then lift before the fingers close).
-    Go({p[0], p[1], grasp_z + 0.003}, yaw, 1, 0.01, 0.002, 0.1);
+    Go({p[0], p[1], grasp_z + 0.003}, yaw, 1, 0.01, 0.006, 0.1);
     Go({p[0], p[1], hover}, yaw, 1, sl, 0.01);
     return;
   }
