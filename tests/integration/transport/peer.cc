@@ -79,7 +79,18 @@ void Big(Participant& p) {
 
 void Stream(Participant& p) {
   auto ping = Open<msg::Ping>(p, "test/stream");
-  for (uint64_t i = 0; i < 1000; ++i) Put(*ping, testing::SamplePing(i, 1024));
+  for (uint64_t i = 0; i < 1000; ++i) {
+    // A full KEEP_ALL history blocks a write for max_blocking (5 s) and then refuses it: flow
+    // control, not loss. On a loaded machine with 20% loss the acks can lag that long, so the
+    // same sample is offered again (order is kept), as an application would.
+    const msg::Ping sample = testing::SamplePing(i, 1024);
+    core::Status s = ping->Write(sample);
+    for (int attempt = 0; !s.ok() && attempt < 12; ++attempt) s = ping->Write(sample);
+    if (!s.ok()) {
+      std::fprintf(stderr, "peer: write failed 13 times: %s\n", s.message().c_str());
+      std::exit(4);
+    }
+  }
   std::this_thread::sleep_for(std::chrono::hours(1));
 }
 
