@@ -81,4 +81,15 @@ bool RunShards(int workers, const std::string& out_prefix) {
   return ok;
 }
 
+bool SceneForJob(const ArmJob& job, std::unique_ptr<arm::ArmScene>* scene) {
+  const auto& s = *scene;
+  if (s && s->robot().design().name == job.embodiment && s->task().suite == job.suite &&
+      s->task().id == job.task) {
+    return false;
+  }
+  *scene = std::make_unique<arm::ArmScene>(arm::ArmDesignByName(job.embodiment),
+                                           arm::Task(job.suite, job.task));
+  return true;
+}
+
 }  // namespace anyact::tools

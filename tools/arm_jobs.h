@@ -2,10 +2,13 @@
 // The arm verbs' work lists: (embodiment, suite, task, initial state) jobs, split across worker
 // processes (`--shard k/n` re-runs the same verb on every n-th job), so both cores are used.
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+
+#include "sim_clients/mujoco_arm/arm_scene.h"
 
 namespace anyact::tools {
 
@@ -33,5 +36,9 @@ std::vector<ArmJob> ShardJobs(const std::vector<ArmJob>& jobs, const std::string
 // Re-runs this program's command line once per worker with `--shard k/n` appended, each
 // worker's stdout to out_prefix + ".k"; waits for all. Returns false if any worker failed.
 bool RunShards(int workers, const std::string& out_prefix);
+
+// Makes *scene the job's embodiment and task, rebuilding it only when they change (jobs come
+// sorted, so a worker builds each task's model once). Returns true when it was rebuilt.
+bool SceneForJob(const ArmJob& job, std::unique_ptr<sim::arm::ArmScene>* scene);
 
 }  // namespace anyact::tools

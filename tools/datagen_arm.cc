@@ -79,11 +79,7 @@ int RunWorker(const DatagenArmOptions& o, int k) {
   std::unique_ptr<arm::OffscreenRenderer> renderer;
   int n = 0;
   for (const ArmJob& j : todo) {
-    if (!scene || scene->robot().design().name != j.embodiment || scene->task().suite != j.suite ||
-        scene->task().id != j.task) {
-      renderer.reset();
-      scene = std::make_unique<arm::ArmScene>(arm::ArmDesignByName(j.embodiment),
-                                              arm::Task(j.suite, j.task));
+    if (SceneForJob(j, &scene)) {
       renderer = std::make_unique<arm::OffscreenRenderer>(
           scene->robot().model(), arm::RenderParams{o.size, o.size, o.shadows});
     }

@@ -37,11 +37,7 @@ void RunJobs(const std::vector<ArmJob>& jobs, bool progress) {
   std::unique_ptr<arm::ArmScene> scene;  // rebuilt when the embodiment or task changes
   int done = 0;
   for (const ArmJob& j : jobs) {
-    if (!scene || scene->robot().design().name != j.embodiment || scene->task().suite != j.suite ||
-        scene->task().id != j.task) {
-      scene = std::make_unique<arm::ArmScene>(arm::ArmDesignByName(j.embodiment),
-                                              arm::Task(j.suite, j.task));
-    }
+    SceneForJob(j, &scene);
     const arm::EpisodeResult r = arm::RunExpertEpisode(scene.get(), j.init);
     std::printf("job %s %s %d %d %d %d\n", j.embodiment.c_str(), j.suite.c_str(), j.task, j.init,
                 r.success ? 1 : 0, r.steps);
