@@ -60,7 +60,7 @@ set_target_properties(planar_nav_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMA
 anyact_warnings(planar_nav_bench)
 
 anyact_test(dataset_unit_test
-  SOURCES unit/learning/datasets/hdf5_dataset_test.cc
+  SOURCES unit/learning/datasets/hdf5_dataset_test.cc unit/learning/datasets/latent_labels_test.cc
   LIBS anyact_datasets
   LABELS unit)
 add_subdirectory(unit/learning/lam)

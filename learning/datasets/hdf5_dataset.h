@@ -6,6 +6,9 @@
 //   data/demo_<n>/actions            T x A float32
 //   data/demo_<n>/obs/proprio        T x P float32 (only when P > 0)
 //   data/demo_<n>/obs/<camera>_rgb   T x H x W x 3 uint8, one gzip'd chunk per frame (H*W > 0)
+//   data/demo_<n>/latent/tokens      T x N int32 latent action codes   (after `anyact label`)
+//   data/demo_<n>/latent/history     T x N int32, -1 where there is no history
+//                                    attrs: num_codes, k, model
 // Strings are variable-length UTF-8 so h5py reads them back as str. Debian's HDF5 is the serial,
 // non-thread-safe build: use all readers and writers from one thread at a time.
 
@@ -16,6 +19,17 @@
 #include <vector>
 
 namespace anyact::learning {
+
+// The latent actions of a demo from the latent action model (never from its actions): at step t,
+// tokens are the codes of the frame pair (o_t, o_t+k) (k clamped at the last frame) and history
+// those of (o_t-k, o_t), the previous latent action the policy is prompted with.
+struct LatentLabels {
+  int num_tokens = 0;                    // N per step; 0: the demo is not labelled
+  int num_codes = 0;                     // codes are in [0, num_codes)
+  int k = 0;                             // frames between the two of a pair
+  std::string model;                     // the LAM that produced them (its folder)
+  std::vector<int32_t> tokens, history;  // T x N, row-major
+};
 
 // One demonstration: T steps of frames, proprioception and actions, with its metadata.
 struct Demo {
@@ -33,6 +47,7 @@ struct Demo {
   int action_dim = 0;
   std::vector<float> actions;                     // T x action_dim
   std::map<std::string, std::string> attributes;  // extra metadata (episode id, house, ...)
+  LatentLabels latent;                            // written when latent.num_tokens > 0
 };
 
 class DatasetWriter {
@@ -54,6 +69,9 @@ class DatasetWriter {
   // Validates (sizes consistent with num_steps and dims; throws std::invalid_argument naming the
   // field) and writes data/demo_<n>, then flushes so a crash later keeps the demos written so far.
   void Write(const Demo& demo);
+  // Replaces the latent labels of the index-th demo (numeric order, as DatasetReader::Read);
+  // throws std::invalid_argument for labels that do not fit the demo's steps or code range.
+  void WriteLatent(int index, const LatentLabels& labels);
   int size() const;  // demos in the file
   void Close();      // also done by the destructor; flushes. Write after Close throws logic_error.
 

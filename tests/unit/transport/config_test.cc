@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "tests/support/message_of.h"
 #include "transport/participant_config.h"
 #include "transport/qos.h"
 
@@ -11,12 +12,7 @@ namespace {
 
 template <typename F>
 std::string ErrorOf(F f) {
-  try {
-    f();
-  } catch (const core::ConfigError& e) {
-    return e.what();
-  }
-  return "no error";
+  return anyact::testing::MessageOf<core::ConfigError>(f);
 }
 
 TEST(ConfigTest, UnknownVendorNamesTheValue) {

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "tests/support/message_of.h"
 
 namespace anyact::learning {
 namespace {
@@ -78,15 +79,7 @@ std::string WriteThree(const std::string& name) {
   return path;
 }
 
-template <typename Fn>
-std::string MessageOf(Fn fn) {
-  try {
-    fn();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+using anyact::testing::MessageOf;
 
 TEST(Hdf5DatasetTest, RoundTripsThreeDemosFieldExact) {
   const std::string path = WriteThree("roundtrip.hdf5");
