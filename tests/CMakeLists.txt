@@ -79,6 +79,15 @@ anyact_test(tools_datagen_arm_test
 target_compile_definitions(tools_datagen_arm_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
 add_dependencies(tools_datagen_arm_test anyact)
 
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+anyact_test(tools_lam_test
+  SOURCES integration/tools/lam_tools_test.cc
+  LIBS anyact_datasets anyact_core ${OpenCV_LIBS}
+  LABELS integration TIMEOUT 900)
+target_include_directories(tools_lam_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(tools_lam_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
+add_dependencies(tools_lam_test anyact)
+
 anyact_test(mujoco_arm_unit_test
   SOURCES unit/sim_clients/mujoco_arm/ik_controller_test.cc
           unit/sim_clients/mujoco_arm/offscreen_renderer_test.cc

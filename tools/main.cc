@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   anyact::tools::RegisterDatagen(app);
   anyact::tools::RegisterEval(app);
   anyact::tools::RegisterTrainLam(app);
+  anyact::tools::RegisterLabel(app);
+  anyact::tools::RegisterLamInspect(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

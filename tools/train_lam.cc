@@ -4,8 +4,7 @@
 // that codebook and learns the task-centric one. Writes lam.pt, backbone.pt, vocab.txt,
 // losses.csv and a resumable checkpoint to --out.
 
-#include <dlfcn.h>
-
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,7 +21,9 @@
 #include "learning/lam/pair_dataset.h"
 #include "learning/lam/patch_backbone.h"
 #include "learning/lam/token_probe.h"
+#include "learning/lam/torch_threads.h"
 #include "learning/lam/word_tokenizer.h"
+#include "tools/line_plot.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
@@ -33,7 +34,8 @@ using namespace anyact::learning::lam;
 
 struct TrainLamOptions {
   int stage = 0;
-  std::string variant = "univla";  // univla (language in stage 1) or genie (no language, 1 stage)
+  std::string variant = "univla";   // univla (language in stage 1) or genie (no language, 1 stage)
+  std::string target = "features";  // what the decoder predicts: features (the paper) or pixels
   std::vector<std::string> data;
   std::string out, init, backbone;
   int64_t steps = 2000, batch = 32, warmup = 100;
@@ -55,6 +57,8 @@ void Validate(const TrainLamOptions& o) {
     throw core::ConfigError(src, "--stage", std::to_string(o.stage), "must be 1 or 2");
   if (o.variant != "univla" && o.variant != "genie")
     throw core::ConfigError(src, "--variant", o.variant, "must be univla or genie");
+  if (o.target != "features" && o.target != "pixels")
+    throw core::ConfigError(src, "--target", o.target, "must be features or pixels");
   if (o.variant == "genie" && o.stage == 2)
     throw core::ConfigError(src, "--variant", o.variant, "the Genie-style model has one stage");
   if (o.stage == 2 && !o.backbone.empty())
@@ -72,17 +76,6 @@ void Validate(const TrainLamOptions& o) {
     throw core::ConfigError(src, "--threads", std::to_string(o.threads), "must be >= 1");
   for (const std::string& f : o.data)
     if (!fs::exists(f)) throw core::ConfigError(src, "--data", f, "no such file");
-}
-
-// The one place for the thread setup. Measured on 2 busy cores: the transformer steps run best
-// with torch's pool at 1 thread and OpenBLAS (the matmuls) at all cores, while the convs of the
-// backbone need torch's own pool (about 10x the frames/s at 2 threads). Two full pools fight.
-enum class Phase { kConvolution, kTransformer };
-void UseThreadsFor(Phase phase, int threads) {
-  using SetThreads = void (*)(int);
-  auto* openblas = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
-  if (openblas) openblas(threads);
-  torch::set_num_threads(phase == Phase::kConvolution || !openblas ? threads : 1);
 }
 
 void SetLearningRate(torch::optim::AdamW& opt, double lr) {
@@ -164,22 +157,65 @@ void KeepCsvRowsUpTo(const fs::path& path, int64_t step) {
   std::ofstream(path, std::ios::trunc) << kept;
 }
 
+// losses.png: the curves of losses.csv (a resumed run's rows included).
+void PlotLosses(const fs::path& out) {
+  const auto c = ReadCsvColumns((out / "losses.csv").string(),
+                                {"step", "loss", "recon", "vq_ti", "vq_tc", "perplexity_ti",
+                                 "codes_used_ti", "perplexity_tc", "codes_used_tc"});
+  const bool stage2 = std::any_of(c[8].begin(), c[8].end(), [](double v) { return v > 0; });
+  Panel loss{"losses (log scale)",
+             true,
+             {{"total", c[0], c[1]}, {"feature MSE", c[0], c[2]}, {"VQ stage 1", c[0], c[3]}}};
+  Panel ppl{"codebook perplexity", false, {{"stage 1", c[0], c[5]}}};
+  Panel used{"codes in use per log window", false, {{"stage 1", c[0], c[6]}}};
+  if (stage2) {
+    loss.series.push_back({"VQ stage 2", c[0], c[4]});
+    ppl.series.push_back({"stage 2", c[0], c[7]});
+    used.series.push_back({"stage 2", c[0], c[8]});
+  }
+  WritePlot((out / "losses.png").string(), {loss, ppl, used});
+}
+
+// The run's settings; `anyact label` reads the frame window from it.
+void WriteConfig(const TrainLamOptions& o, const fs::path& path) {
+  std::ofstream out(path);
+  out << "stage: " << o.stage << "\nvariant: " << o.variant << "\ntarget: " << o.target
+      << "\nwindow_s: " << o.window_s << "\nnav_rate_hz: " << o.nav_rate_hz
+      << "\nstride: " << o.stride << "\nsteps: " << o.steps << "\nbatch: " << o.batch
+      << "\nlr: " << o.lr << "\nseed: " << o.seed << "\nmodel_dim: " << o.model_dim
+      << "\nblocks: " << o.blocks << "\ncodes: " << o.codes << "\ndata:\n";
+  for (const std::string& f : o.data) out << "  - \"" << f << "\"\n";
+  if (!out) throw core::RuntimeError(path.string() + ": cannot write");
+}
+
 int Run(const TrainLamOptions& o) {
   Validate(o);
-  UseThreadsFor(Phase::kConvolution, o.threads);
+  UseThreadsFor(ComputePhase::kConvolution, o.threads);
   torch::manual_seed(o.seed);
   const fs::path out(o.out);
   fs::create_directories(out);
+  WriteConfig(o, out / "train_config.yaml");
   const bool resuming = o.resume && fs::exists(out / "checkpoint.pt");
   const fs::path init = resuming ? out : fs::path(o.init);
 
   // Stage 2 starts from a language-conditioned stage-1 model: checked before any data is read.
-  LatentActionModel stage1{nullptr};
+  // Both it and a resumed checkpoint keep their own target (features or pixels).
+  LatentActionModel stage1{nullptr}, resumed{nullptr};
   if (o.stage == 2 && !resuming) {
     stage1 = LoadLam((init / "lam.pt").string());
     if (stage1->options().stage != 1 || !stage1->options().language)
       throw core::ConfigError("train lam", "--init", o.init, "is not a stage-1 UniVLA model");
   }
+  if (resuming) {
+    resumed = LoadLam((out / "checkpoint.pt").string());
+    if (resumed->options().stage != o.stage) {
+      throw core::ConfigError(
+          "train lam", "--stage", std::to_string(o.stage),
+          "the checkpoint in --out is stage " + std::to_string(resumed->options().stage));
+    }
+  }
+  const LatentActionModel& earlier = resuming ? resumed : stage1;
+  const bool pixels = earlier ? earlier->options().target_dim > 0 : o.target == "pixels";
 
   // The backbone decides the frame size. Stage 2 and a resumed run keep the folder's backbone
   // (the features must be those the model was trained on); stage 1 takes --backbone or
@@ -222,20 +258,16 @@ int Run(const TrainLamOptions& o) {
   if (!backbone) backbone = PretrainBackbone(data, o, backbone_file.string());
   {
     core::Progress progress("backbone features", data.num_frames());
-    data.ComputeFeatures(*backbone, 64, false, [&](int64_t d, int64_t) { progress.Update(d); });
+    data.ComputeFeatures(*backbone, 64, pixels, [&](int64_t d, int64_t) { progress.Update(d); });
   }
 
   // Model and vocabulary.
   const bool language = o.stage == 1 && o.variant == "univla";
   WordTokenizer tok;
   LatentActionModel model{nullptr};
+  const auto grid = static_cast<int64_t>(std::lround(std::sqrt(backbone->num_patches())));
   if (resuming) {
-    model = LoadLam((out / "checkpoint.pt").string());
-    if (model->options().stage != o.stage) {
-      throw core::ConfigError(
-          "train lam", "--stage", std::to_string(o.stage),
-          "the checkpoint in --out is stage " + std::to_string(model->options().stage));
-    }
+    model = resumed;
   } else if (o.stage == 2) {
     model = MakeStage2(stage1);
   } else {
@@ -246,6 +278,14 @@ int Run(const TrainLamOptions& o) {
     lo.encoder_blocks = lo.decoder_blocks = o.blocks;
     lo.num_queries = o.queries, lo.num_codes = o.codes, lo.code_dim = o.code_dim;
     lo.dead_after_batches = o.dead_after, lo.max_words = o.max_words;
+    if (pixels) {
+      const int64_t patch = backbone->image_size() / grid;
+      if (grid * grid != backbone->num_patches() || patch * grid != backbone->image_size()) {
+        throw core::ConfigError("train lam", "--target", o.target,
+                                "needs a square patch grid that divides the frame size");
+      }
+      lo.target_dim = 3 * patch * patch;
+    }
     if (language) tok = WordTokenizer::Build(data.Instructions());
     lo.vocab_size = tok.size();
     model = LatentActionModel(lo);
@@ -270,7 +310,7 @@ int Run(const TrainLamOptions& o) {
                 CountParameters(*model, true), data.num_pairs(), backbone->name(),
                 backbone->num_patches(), backbone->feature_dim());
 
-  UseThreadsFor(Phase::kTransformer, o.threads);
+  UseThreadsFor(ComputePhase::kTransformer, o.threads);
   // Training, with a CSV row per log window and a checkpoint every checkpoint_every steps.
   std::ofstream csv(out / "losses.csv", resuming ? std::ios::app : std::ios::trunc);
   if (!resuming) {
@@ -281,6 +321,7 @@ int Run(const TrainLamOptions& o) {
     SaveLam(model, (out / "checkpoint.pt").string());
     torch::save(opt, (out / "optimizer.pt").string());
     std::ofstream(out / "step.txt") << s << "\n";
+    PlotLosses(out);
   };
   model->train();
   Usage ti, tc;
@@ -300,7 +341,8 @@ int Run(const TrainLamOptions& o) {
       SetLearningRate(opt, lr);
       const PairDataset::Batch b = data.Sample(o.batch, words, mo.max_words);
       opt.zero_grad();
-      const LamOutput res = model->forward(b.o_t, b.o_tk, b.words);
+      const LamOutput res = model->forward(
+          b.o_t, b.o_tk, b.words, pixels ? data.PixelTargets(b.pair_ids, grid) : torch::Tensor());
       res.loss.backward();
       torch::nn::utils::clip_grad_norm_(model->TrainableParameters(), o.clip);
       opt.step();
@@ -348,8 +390,10 @@ int Run(const TrainLamOptions& o) {
               static_cast<long long>(mo.num_codes), all_tc.Perplexity(),
               static_cast<long long>(all_tc.InUse()));
   PrintProbes(data, labels, mo);
-  std::printf("\nwrote %s/{lam.pt,backbone.pt,losses.csv%s}; %lld pairs labelled\n", o.out.c_str(),
-              words ? ",vocab.txt" : "", static_cast<long long>(data.num_pairs()));
+  std::printf(
+      "\nwrote %s/{lam.pt,backbone.pt,losses.csv,losses.png,train_config.yaml%s}; %lld pairs "
+      "labelled\n",
+      o.out.c_str(), words ? ",vocab.txt" : "", static_cast<long long>(data.num_pairs()));
   return 0;
 }
 
@@ -364,6 +408,8 @@ void RegisterTrainLam(CLI::App& app) {
   auto* sub = train->add_subcommand("lam", "Train the latent action model (stage 1 or 2)");
   sub->add_option("--stage", o->stage, "1: language-conditioned; 2: task-centric")->required();
   sub->add_option("--variant", o->variant, "univla or genie (one stage, no language)")
+      ->capture_default_str();
+  sub->add_option("--target", o->target, "features (the paper) or pixels (the ablation)")
       ->capture_default_str();
   sub->add_option("--data", o->data, "HDF5 datasets (frames and instructions)")->required();
   sub->add_option("--out", o->out, "output folder")->required();

@@ -20,6 +20,8 @@ void RegisterDatagenArm(CLI::App* datagen);
 void RegisterEval(CLI::App& app);
 void RegisterEvalArm(CLI::App* eval);
 void RegisterTrainLam(CLI::App& app);
+void RegisterLabel(CLI::App& app);
+void RegisterLamInspect(CLI::App& app);
 
 // The program's own command line (from /proc/self/cmdline), for verbs that re-run themselves
 // as workers.

@@ -85,8 +85,7 @@ void WriteArray(hid_t loc, const std::string& name, std::vector<hsize_t> dims, h
 Handle OpenAttr(hid_t obj, const std::string& name, const std::string& where);
 
 // Reads variable-length (h5py's str) and fixed-length (numpy bytes) strings alike.
-std::optional<std::string> ReadString(hid_t obj, const std::string& name,
-                                      const std::string& where);
+std::optional<std::string> ReadString(hid_t obj, const std::string& name, const std::string& where);
 
 // Every string attribute except the reserved ones (which have their own fields).
 std::map<std::string, std::string> ReadStringAttrs(hid_t obj, const std::set<std::string>& skip,

@@ -17,8 +17,8 @@ void ValidateLatent(const LatentLabels& l, int64_t num_steps, const std::string&
   Require(l.history.size() == expected, "{}: history has {} values, {} steps x {} = {} expected",
           at, l.history.size(), num_steps, l.num_tokens, expected);
   const auto in_range = [&](int32_t c) { return c >= 0 && c < l.num_codes; };
-  Require(std::all_of(l.tokens.begin(), l.tokens.end(), in_range),
-          "{}: a token is outside [0, {})", at, l.num_codes);
+  Require(std::all_of(l.tokens.begin(), l.tokens.end(), in_range), "{}: a token is outside [0, {})",
+          at, l.num_codes);
   Require(std::all_of(l.history.begin(), l.history.end(),
                       [&](int32_t c) { return c == -1 || in_range(c); }),
           "{}: a history token is outside [0, {}) and not -1", at, l.num_codes);
@@ -27,8 +27,7 @@ void ValidateLatent(const LatentLabels& l, int64_t num_steps, const std::string&
 
 void WriteLatent(hid_t demo_group, const LatentLabels& l, const std::string& where) {
   const std::string at = where + "/latent";
-  if (Exists(demo_group, "latent", where) &&
-      H5Ldelete(demo_group, "latent", H5P_DEFAULT) < 0) {
+  if (Exists(demo_group, "latent", where) && H5Ldelete(demo_group, "latent", H5P_DEFAULT) < 0) {
     Fail("{}: cannot replace the old labels", at);
   }
   const Handle group = Own(H5Gcreate2(demo_group, "latent", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
@@ -41,20 +40,19 @@ void WriteLatent(hid_t demo_group, const LatentLabels& l, const std::string& whe
                                      static_cast<hsize_t>(l.num_tokens)};
   WriteArray(group.get(), "tokens", dims, H5T_STD_I32LE, H5T_NATIVE_INT32, l.tokens.data(), false,
              at);
-  WriteArray(group.get(), "history", dims, H5T_STD_I32LE, H5T_NATIVE_INT32, l.history.data(),
-             false, at);
+  WriteArray(group.get(), "history", dims, H5T_STD_I32LE, H5T_NATIVE_INT32, l.history.data(), false,
+             at);
 }
 
 LatentLabels ReadLatent(hid_t demo_group, int64_t num_steps, const std::string& where) {
   LatentLabels l;
   if (!Exists(demo_group, "latent", where)) return l;
   const std::string at = where + "/latent";
-  const Handle group =
-      Own(H5Gopen2(demo_group, "latent", H5P_DEFAULT), at + ": cannot open group");
-  const auto tokens = ReadArray(group.get(), "tokens", 2, num_steps, H5T_NATIVE_INT32, true, at,
-                                &l.tokens);
-  const auto history = ReadArray(group.get(), "history", 2, num_steps, H5T_NATIVE_INT32, true, at,
-                                 &l.history);
+  const Handle group = Own(H5Gopen2(demo_group, "latent", H5P_DEFAULT), at + ": cannot open group");
+  const auto tokens =
+      ReadArray(group.get(), "tokens", 2, num_steps, H5T_NATIVE_INT32, true, at, &l.tokens);
+  const auto history =
+      ReadArray(group.get(), "history", 2, num_steps, H5T_NATIVE_INT32, true, at, &l.history);
   if (tokens != history) Malformed("{}: tokens and history differ in shape", at);
   l.num_tokens = static_cast<int>(tokens[1]);
   const auto codes = ReadNumber<int32_t>(group.get(), "num_codes", H5T_NATIVE_INT32, at);

@@ -21,7 +21,8 @@ torch::Tensor PackOptions(const LamOptions& o) {
                           double(o.heads), double(o.ff_dim), double(o.encoder_blocks),
                           double(o.decoder_blocks), double(o.num_queries), double(o.num_codes),
                           double(o.code_dim), o.commitment, double(o.dead_after_batches), o.dropout,
-                          double(o.vocab_size), double(o.max_words), double(o.text_layers)},
+                          double(o.vocab_size), double(o.max_words), double(o.text_layers),
+                          double(o.target_dim)},
       torch::kDouble);
 }
 
@@ -35,6 +36,7 @@ LamOptions UnpackOptions(const torch::Tensor& t) {
   o.ff_dim = n(6), o.encoder_blocks = n(7), o.decoder_blocks = n(8), o.num_queries = n(9);
   o.num_codes = n(10), o.code_dim = n(11), o.commitment = v(12), o.dead_after_batches = n(13);
   o.dropout = v(14), o.vocab_size = n(15), o.max_words = n(16), o.text_layers = n(17);
+  o.target_dim = t.numel() > 18 ? n(18) : 0;  // files from before the pixel-target option
   return o;
 }
 
@@ -60,6 +62,7 @@ void LamOptions::Validate() const {
     if (max_words < 2) bad("max_words", max_words, "must be >= 2");
     if (text_layers < 1) bad("text_layers", text_layers, "must be >= 1");
   }
+  if (target_dim < 0) bad("target_dim", target_dim, "must be >= 0 (0: feature targets)");
   VectorQuantizerOptions{num_codes, code_dim, commitment, dead_after_batches}.Validate();
 }
 
@@ -97,7 +100,7 @@ LatentActionModelImpl::LatentActionModelImpl(const LamOptions& options) : option
   dec_layers_ = register_module("dec_layers", torch::nn::ModuleList());
   for (int64_t i = 0; i < o.decoder_blocks; ++i) dec_layers_->push_back(MakeLayer(Blocks(o)));
   dec_norm_ = register_module("dec_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({e})));
-  dec_out_ = register_module("dec_out", torch::nn::Linear(e, o.feature_dim));
+  dec_out_ = register_module("dec_out", torch::nn::Linear(e, o.OutputDim()));
 }
 
 std::pair<torch::Tensor, torch::Tensor> LatentActionModelImpl::Encode(
@@ -142,7 +145,7 @@ torch::Tensor LatentActionModelImpl::Decode(const torch::Tensor& o_t, const torc
 }
 
 LamOutput LatentActionModelImpl::forward(const torch::Tensor& o_t, const torch::Tensor& o_tk,
-                                         const torch::Tensor& words) {
+                                         const torch::Tensor& words, const torch::Tensor& target) {
   const LamOptions& o = options_;
   TORCH_CHECK(o_t.dim() == 3 && o_t.size(1) == o.num_patches && o_t.size(2) == o.feature_dim &&
                   o_t.sizes() == o_tk.sizes(),
@@ -164,10 +167,16 @@ LamOutput LatentActionModelImpl::forward(const torch::Tensor& o_t, const torch::
     actions = torch::cat({actions, post_tc_(out.tc->quantized)}, 1);
   }
   out.prediction = Decode(o_t, actions, text, text_mask);
-  out.recon_loss = torch::mse_loss(out.prediction, o_tk);
+  const torch::Tensor truth = target.defined() || o.target_dim > 0 ? target : o_tk;
+  if (truth.defined()) {
+    TORCH_CHECK(truth.sizes() == out.prediction.sizes(), "latent action model: target ",
+                truth.sizes(), " is not ", out.prediction.sizes());
+    out.recon_loss = torch::mse_loss(out.prediction, truth);
+  }
   // A frozen codebook's own loss has no gradient; its commitment still keeps the encoder's
   // stage-1 tokens near the frozen codes.
-  out.loss = out.recon_loss + (vq_ti_->frozen() ? out.ti.commitment_loss : out.ti.loss);
+  out.loss = vq_ti_->frozen() ? out.ti.commitment_loss : out.ti.loss;
+  if (out.recon_loss.defined()) out.loss = out.loss + out.recon_loss;
   if (out.tc) out.loss = out.loss + out.tc->loss;
   return out;
 }
@@ -223,7 +232,8 @@ LatentActionModel LoadLam(const std::string& path) {
     throw core::RuntimeError(path +
                              ": cannot read a latent action model: " + e.what_without_backtrace());
   }
-  if (!archive.try_read(kOptionsKey, packed) || packed.numel() != PackOptions({}).numel())
+  if (!archive.try_read(kOptionsKey, packed) ||
+      (packed.numel() != PackOptions({}).numel() && packed.numel() != 18))
     throw core::RuntimeError(path + ": not a latent action model saved by anyact");
   LatentActionModel model(UnpackOptions(packed));
   model->load(archive);

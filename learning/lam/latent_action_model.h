@@ -45,13 +45,17 @@ struct LamOptions {
   int64_t vocab_size = 0;  // WordTokenizer::size(); needed when language
   int64_t max_words = 24;
   int64_t text_layers = 2;
+  // What the decoder predicts of o_t+k: 0 = its backbone features (the paper), else the size of
+  // a target patch given to forward (the pixel-target ablation: 3 x patch x patch values).
+  int64_t target_dim = 0;
   void Validate() const;  // throws core::ConfigError naming the key and value
   bool UsesLanguage() const { return stage == 1 && language; }
+  int64_t OutputDim() const { return target_dim > 0 ? target_dim : feature_dim; }
 };
 
 struct LamOutput {
-  torch::Tensor prediction;    // B x P x D, the predicted features of o_t+k
-  torch::Tensor recon_loss;    // MSE to o_t+k's features
+  torch::Tensor prediction;    // B x P x OutputDim(), the prediction of o_t+k
+  torch::Tensor recon_loss;    // MSE to the target (undefined when a pixel model gets none)
   VqOutput ti;                 // stage-1 tokens (task-irrelevant; all change when language = false)
   std::optional<VqOutput> tc;  // stage-2 tokens (task-centric)
   torch::Tensor loss;          // recon + VQ terms of the trainable quantisers
@@ -61,9 +65,10 @@ class LatentActionModelImpl : public torch::nn::Module {
  public:
   explicit LatentActionModelImpl(const LamOptions& options);
 
-  // o_t, o_tk: B x P x D; words: B x L ids (required when UsesLanguage, ignored otherwise).
+  // o_t, o_tk: B x P x D; words: B x L ids (required when UsesLanguage, ignored otherwise);
+  // target: B x P x target_dim for a pixel-target model (without one only the tokens are made).
   LamOutput forward(const torch::Tensor& o_t, const torch::Tensor& o_tk,
-                    const torch::Tensor& words = {});
+                    const torch::Tensor& words = {}, const torch::Tensor& target = {});
 
   // Copies every parameter and buffer of src whose name and shape match (stage 1 -> stage 2).
   void CopyMatchingFrom(const LatentActionModelImpl& src);

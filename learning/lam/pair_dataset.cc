@@ -118,6 +118,17 @@ PairDataset::Batch PairDataset::Gather(const std::vector<int64_t>& pair_ids,
   return b;
 }
 
+torch::Tensor PairDataset::PixelTargets(const std::vector<int64_t>& pair_ids, int64_t grid) const {
+  std::vector<torch::Tensor> later;
+  for (const int64_t id : pair_ids) {
+    const Pair& p = pairs_.at(static_cast<size_t>(id));
+    const LamEpisode& e = episodes_[p.episode];
+    TORCH_CHECK(e.frames.defined(), "pair dataset: pixel targets need the frames kept");
+    later.push_back(e.frames[p.frames.second]);
+  }
+  return PatchifyPixels(torch::stack(later).to(torch::kFloat32).div(255.0), grid);
+}
+
 std::vector<std::string> PairDataset::Instructions() const {
   std::vector<std::string> out;
   for (const LamEpisode& e : episodes_) out.push_back(e.instruction);

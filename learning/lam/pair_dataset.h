@@ -66,6 +66,10 @@ class PairDataset {
   Batch Gather(const std::vector<int64_t>& pair_ids, const WordTokenizer* tokenizer,
                int64_t max_words) const;
 
+  // Pixel targets of the pairs' later frames, B x grid^2 x 3 * patch^2 in [0, 1]; needs the
+  // frames kept by ComputeFeatures.
+  torch::Tensor PixelTargets(const std::vector<int64_t>& pair_ids, int64_t grid) const;
+
   // The episode and frames of a pair.
   int EpisodeOf(int64_t pair_id) const { return pairs_.at(static_cast<size_t>(pair_id)).episode; }
   FramePair FramesOf(int64_t pair_id) const {

@@ -256,4 +256,15 @@ std::unique_ptr<Backbone> LoadBackbone(const std::string& path) {
   return LoadTorchScriptBackbone(path);
 }
 
+torch::Tensor PatchifyPixels(const torch::Tensor& frames, int64_t grid) {
+  TORCH_CHECK(frames.dim() == 4 && frames.size(1) == 3 && frames.size(2) == frames.size(3) &&
+                  grid > 0 && frames.size(2) % grid == 0,
+              "patchify: frames ", frames.sizes(), " are not B x 3 x S x S with S a multiple of ",
+              grid);
+  const int64_t b = frames.size(0), ps = frames.size(2) / grid;
+  return frames.reshape({b, 3, grid, ps, grid, ps})
+      .permute({0, 2, 4, 1, 3, 5})
+      .reshape({b, grid * grid, 3 * ps * ps});
+}
+
 }  // namespace anyact::learning::lam

@@ -77,6 +77,10 @@ class Backbone {
 torch::Tensor FramesToTensor(const uint8_t* data, int64_t count, int64_t height, int64_t width,
                              int64_t size);
 
+// Frames B x 3 x S x S -> B x grid^2 x (3 * (S / grid)^2): the pixels of each patch, row-major
+// patches (the pixel-target ablation's regression target). S must be a multiple of grid.
+torch::Tensor PatchifyPixels(const torch::Tensor& frames, int64_t grid);
+
 void SavePatchEncoder(const PatchEncoder& encoder, const std::string& path);
 PatchEncoder LoadPatchEncoder(const std::string& path);  // throws core::RuntimeError naming path
 

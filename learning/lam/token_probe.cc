@@ -1,6 +1,7 @@
 #include "learning/lam/token_probe.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace anyact::learning::lam {
@@ -26,12 +27,18 @@ PairLabels LabelPairs(LatentActionModel& model, const PairDataset& data,
   model->eval();
   std::vector<torch::Tensor> ti, tc;
   PairLabels labels;
+  const auto grid = static_cast<int64_t>(std::lround(std::sqrt(model->options().num_patches)));
   for (int64_t s = 0; s < data.num_pairs(); s += batch) {
     std::vector<int64_t> ids;
     for (int64_t i = s; i < std::min(data.num_pairs(), s + batch); ++i) ids.push_back(i);
     const PairDataset::Batch b = data.Gather(ids, tokenizer, model->options().max_words);
-    const LamOutput out = model->forward(b.o_t, b.o_tk, b.words);
-    labels.recon += out.recon_loss.item<double>() * static_cast<double>(ids.size());
+    // A pixel-target model is scored on pixels when the frames were kept.
+    torch::Tensor target;
+    if (model->options().target_dim > 0 && data.episodes().front().frames.defined())
+      target = data.PixelTargets(ids, grid);
+    const LamOutput out = model->forward(b.o_t, b.o_tk, b.words, target);
+    if (out.recon_loss.defined())
+      labels.recon += out.recon_loss.item<double>() * static_cast<double>(ids.size());
     ti.push_back(out.ti.indices);
     if (out.tc) tc.push_back(out.tc->indices);
   }

@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "tests/support/message_of.h"
 #include "learning/datasets/hdf5_dataset.h"
+#include "tests/support/message_of.h"
 
 namespace anyact::learning {
 namespace {
@@ -107,8 +107,7 @@ TEST(LatentLabelsTest, LabelsThatDoNotFitAreRejectedNamingTheField) {
   EXPECT_THROW(w.WriteLatent(2, MakeLabels(5, 0)), std::out_of_range);
   Demo d = ActionOnlyDemo(4);
   d.latent = MakeLabels(3, 0);
-  EXPECT_NE(MessageOf([&] { w.Write(d); }).find("latent: tokens has 12 values"),
-            std::string::npos);
+  EXPECT_NE(MessageOf([&] { w.Write(d); }).find("latent: tokens has 12 values"), std::string::npos);
   w.Close();
 }
 

@@ -1,0 +1,146 @@
+// The LAM verbs end to end as a user runs them, at toy size: datagen of two embodiments (an arm
+// and the action-free hand), `train lam` stage 1, resume, stage 2, the Genie and pixel-target
+// variants, `label` into the datasets (tokens from frames, actions untouched), `lam inspect`,
+// and a clear error for bad input.
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/subprocess.h"
+#include "learning/datasets/hdf5_dataset.h"
+
+namespace anyact::tools {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+class LamToolsTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = ::testing::TempDir() + "anyact_lam_tools";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    for (const char* e : {"arm7", "hand"}) {
+      ASSERT_EQ(Run({"datagen", "arm", "--embodiment", e, "--suite", "spatial", "--task", "0",
+                     "--demos", "2", "--size", "64", "--out", File(e)}),
+                0);
+    }
+  }
+  static std::string File(const std::string& embodiment) { return dir_ + "/" + embodiment + ".h5"; }
+  // Runs anyact with args; stdout and stderr go to dir_/<n>.log.
+  static int Run(std::vector<std::string> args) {
+    static int n = 0;
+    last_log_ = dir_ + "/" + std::to_string(n++) + ".log";
+    std::string cmd = std::string(ANYACT_BIN);
+    for (const std::string& a : args) cmd += " '" + a + "'";
+    return core::Subprocess::Start({"/bin/sh", "-c", cmd + " >" + last_log_ + " 2>&1"}).Wait(600s);
+  }
+  // The toy model: small and few steps, so the test measures plumbing, not learning.
+  static std::vector<std::string> Train(const std::string& stage, const std::string& out,
+                                        std::vector<std::string> extra = {}) {
+    std::vector<std::string> a = {"train", "lam", "--stage", stage, "--out", dir_ + "/" + out,
+                                  "--data", File("arm7"), File("hand"), "--steps", "6",
+                                  "--batch", "4", "--log-every", "2", "--checkpoint-every", "3",
+                                  "--backbone-steps", "2", "--model-dim", "32", "--blocks", "1",
+                                  "--heads", "2", "--warmup", "1"};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  }
+  static std::string dir_, last_log_;
+};
+std::string LamToolsTest::dir_, LamToolsTest::last_log_;
+
+TEST_F(LamToolsTest, TrainsBothStagesLabelsTheDatasetsAndInspects) {
+  ASSERT_EQ(Run(Train("1", "s1")), 0) << Slurp(last_log_);
+  for (const char* f : {"lam.pt", "backbone.pt", "vocab.txt", "losses.csv", "losses.png",
+                        "train_config.yaml", "checkpoint.pt"}) {
+    EXPECT_TRUE(fs::exists(dir_ + "/s1/" + f)) << f;
+  }
+  EXPECT_FALSE(cv::imread(dir_ + "/s1/losses.png").empty());
+  EXPECT_NE(Slurp(dir_ + "/s1/train_config.yaml").find("window_s: 1"), std::string::npos);
+  const std::string log = Slurp(last_log_);
+  EXPECT_NE(log.find("| arm7 | 20.000000 | 20 | 2 |"), std::string::npos) << log;
+  EXPECT_NE(log.find("| hand |"), std::string::npos) << log;
+
+  // Resume to 10 steps: the CSV continues without repeating a step.
+  auto more = Train("1", "s1", {"--resume"});
+  more[std::find(more.begin(), more.end(), "--steps") - more.begin() + 1] = "10";
+  ASSERT_EQ(Run(more), 0) << Slurp(last_log_);
+  std::ifstream csv(dir_ + "/s1/losses.csv");
+  std::string line;
+  std::getline(csv, line);
+  std::vector<int> steps;
+  while (std::getline(csv, line)) steps.push_back(std::stoi(line));
+  EXPECT_EQ(steps, (std::vector<int>{2, 4, 6, 8, 10}));
+
+  ASSERT_EQ(Run(Train("2", "s2", {"--init", dir_ + "/s1"})), 0) << Slurp(last_log_);
+  EXPECT_NE(Slurp(last_log_).find("| TC (stage 2) | arm7 | R^2 |"), std::string::npos);
+
+  // Labels: every step gets 4 codes from the stage-2 codebook, history is the codes k earlier.
+  const learning::Demo before = learning::DatasetReader::Open(File("hand")).Read(1);
+  ASSERT_EQ(Run({"label", "--lam", dir_ + "/s2", "--data", File("arm7"), File("hand")}), 0)
+      << Slurp(last_log_);
+  EXPECT_NE(Slurp(last_log_).find("| hand | 2 |"), std::string::npos) << Slurp(last_log_);
+  for (const char* e : {"arm7", "hand"}) {
+    const learning::DatasetReader reader = learning::DatasetReader::Open(File(e));
+    for (int i = 0; i < reader.size(); ++i) {
+      const learning::Demo d = reader.Read(i);
+      const learning::LatentLabels& l = d.latent;
+      ASSERT_EQ(l.num_tokens, 4);
+      EXPECT_EQ(l.num_codes, 16);
+      EXPECT_EQ(l.k, 20);  // 1 s at 20 Hz, both embodiments
+      ASSERT_EQ(l.tokens.size(), static_cast<size_t>(d.num_steps) * 4);
+      EXPECT_NE(l.model.find("task-centric"), std::string::npos) << l.model;
+      for (int t = 0; t < d.num_steps; ++t) {
+        for (int j = 0; j < 4; ++j) {
+          const int32_t c = l.tokens[t * 4 + j];
+          EXPECT_TRUE(c >= 0 && c < 16) << c;
+          EXPECT_EQ(l.history[t * 4 + j], t < 20 ? -1 : l.tokens[(t - 20) * 4 + j]);
+        }
+      }
+    }
+  }
+  const learning::Demo after = learning::DatasetReader::Open(File("hand")).Read(1);
+  EXPECT_EQ(after.actions, before.actions);
+  EXPECT_EQ(after.frames, before.frames);
+
+  ASSERT_EQ(Run({"lam", "inspect", "--lam", dir_ + "/s2", "--data", File("arm7"), File("hand"),
+                 "--out", dir_ + "/grid.png", "--rows", "3", "--cols", "4", "--cell", "48"}),
+            0)
+      << Slurp(last_log_);
+  const cv::Mat grid = cv::imread(dir_ + "/grid.png");
+  ASSERT_FALSE(grid.empty());
+  EXPECT_GT(grid.rows, 48);
+  EXPECT_NE(Slurp(last_log_).find("| 0 | ["), std::string::npos) << Slurp(last_log_);
+}
+
+TEST_F(LamToolsTest, GenieAndPixelTargetVariantsTrain) {
+  ASSERT_EQ(Run(Train("1", "genie", {"--variant", "genie"})), 0) << Slurp(last_log_);
+  EXPECT_NE(Slurp(last_log_).find("| genie (all change) | arm7 |"), std::string::npos);
+  ASSERT_EQ(Run(Train("1", "pixels", {"--target", "pixels"})), 0) << Slurp(last_log_);
+  EXPECT_NE(Slurp(last_log_).find("| TI (stage 1) | arm7 |"), std::string::npos);
+  // Stage 2 keeps stage 1's pixel target.
+  ASSERT_EQ(Run(Train("2", "pixels2", {"--init", dir_ + "/pixels"})), 0) << Slurp(last_log_);
+}
+
+TEST_F(LamToolsTest, BadInputIsAConfigErrorNamingTheKey) {
+  EXPECT_EQ(Run(Train("1", "bad", {"--target", "voxels"})), 2);
+  EXPECT_NE(Slurp(last_log_).find("--target"), std::string::npos) << Slurp(last_log_);
+  EXPECT_NE(Slurp(last_log_).find("voxels"), std::string::npos);
+  EXPECT_EQ(Run(Train("2", "bad2", {"--init", dir_ + "/genie_missing"})), 1);
+  EXPECT_NE(Slurp(last_log_).find("genie_missing"), std::string::npos) << Slurp(last_log_);
+}
+
+}  // namespace
+}  // namespace anyact::tools

@@ -1,0 +1,105 @@
+// anyact label: writes the latent actions of every step of every demo into the dataset itself
+// (data/demo_n/latent), from the frames alone: the actions of a demo are never read, so
+// action-free videos (the hand, or any embodiment) are labelled the same way.
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include "core/error.h"
+#include "core/log.h"
+#include "core/progress.h"
+#include "learning/datasets/hdf5_dataset.h"
+#include "learning/lam/latent_labeler.h"
+#include "learning/lam/torch_threads.h"
+#include "tools/verbs.h"
+
+namespace anyact::tools {
+namespace {
+
+using namespace anyact::learning;
+
+struct LabelOptions {
+  std::string lam;
+  std::vector<std::string> data;
+  int64_t batch = 128;
+  int threads = 2;
+};
+
+struct CodeStats {
+  int demos = 0;
+  int64_t steps = 0;
+  std::vector<int64_t> counts;
+  void Add(const LatentLabels& l) {
+    counts.resize(static_cast<size_t>(l.num_codes));
+    for (int32_t c : l.tokens) ++counts[static_cast<size_t>(c)];
+    ++demos, steps += static_cast<int64_t>(l.tokens.size()) / l.num_tokens;
+  }
+  int Used() const {
+    int n = 0;
+    for (int64_t c : counts) n += c > 0;
+    return n;
+  }
+  double Perplexity() const {
+    double total = 0, h = 0;
+    for (int64_t c : counts) total += static_cast<double>(c);
+    for (int64_t c : counts)
+      if (c > 0) h -= c / total * std::log(c / total);
+    return std::exp(h);
+  }
+};
+
+int Run(const LabelOptions& o) {
+  if (o.batch < 1) throw core::ConfigError("label", "--batch", std::to_string(o.batch), ">= 1");
+  lam::UseThreadsFor(lam::ComputePhase::kConvolution, o.threads);
+  lam::LatentLabeler labeler(o.lam);
+  core::LogInfo("labelling with the {} codebook of {} ({} tokens of {} codes per step)",
+                labeler.codebook(), o.lam, labeler.options().num_queries,
+                labeler.options().num_codes);
+  std::map<std::pair<std::string, std::string>, CodeStats> stats;  // (file, embodiment)
+  for (const std::string& file : o.data) {
+    // Every demo is labelled before the file is opened for writing: a failure leaves it as it was.
+    std::vector<LatentLabels> labels;
+    {
+      const DatasetReader reader = DatasetReader::Open(file);
+      core::Progress progress("label " + file, reader.size());
+      for (int i = 0; i < reader.size(); ++i) {
+        const Demo demo = reader.Read(i);
+        labels.push_back(labeler.Label(demo, o.batch));
+        stats[{file, demo.embodiment}].Add(labels.back());
+        progress.Update(i + 1);
+      }
+    }
+    DatasetWriter writer = DatasetWriter::Append(file);
+    for (int i = 0; i < static_cast<int>(labels.size()); ++i) writer.WriteLatent(i, labels[i]);
+    writer.Close();
+  }
+  std::printf("\n| file | embodiment | demos | steps | codes used | perplexity |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  for (const auto& [key, s] : stats) {
+    std::printf("| %s | %s | %d | %lld | %d/%zu | %.2f |\n", key.first.c_str(), key.second.c_str(),
+                s.demos, static_cast<long long>(s.steps), s.Used(), s.counts.size(),
+                s.Perplexity());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void RegisterLabel(CLI::App& app) {
+  auto o = std::make_shared<LabelOptions>();
+  auto* sub = app.add_subcommand(
+      "label", "Write latent action tokens (and history tokens) into datasets, from frames only");
+  sub->add_option("--lam", o->lam, "a `train lam` output folder (stage 2 for task-centric tokens)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--data", o->data, "HDF5 datasets, labelled in place")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--batch", o->batch, "frame pairs per forward pass")->capture_default_str();
+  sub->add_option("--threads", o->threads, "compute threads")->capture_default_str();
+  SetAction(sub, [o] { return Run(*o); });
+}
+
+}  // namespace anyact::tools
