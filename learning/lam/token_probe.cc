@@ -97,14 +97,12 @@ std::vector<ProbeResult> ProbeTokens(const PairDataset& data, const torch::Tenso
       res.baseline = torch::bincount(cte).max().item<double>() / static_cast<double>(cte.numel());
     } else {
       const torch::Tensor w = Ridge(xtr, ytr, options.ridge);
-      const torch::Tensor err = (xte.matmul(w) - yte).pow(2).sum(0);
-      // Dimensions constant on the held-out episodes have no R^2 (1 - 0/0): left out of the mean.
-      const torch::Tensor var = (yte - yte.mean(0)).pow(2).sum(0);
-      const torch::Tensor varying = var > 1e-9;
-      res.score =
-          varying.any().item<bool>()
-              ? (1 - err.masked_select(varying) / var.masked_select(varying)).mean().item<double>()
-              : 0.0;
+      // Variance-weighted R^2 (1 - total squared error / total variance over the dimensions):
+      // a plain mean over dimensions lets near-constant ones (an arm's roll and pitch, which the
+      // expert holds at 0) swamp the ones that move, whatever the tokens carry.
+      const double err = (xte.matmul(w) - yte).pow(2).sum().item<double>();
+      const double var = (yte - yte.mean(0)).pow(2).sum().item<double>();
+      res.score = var > 1e-9 ? 1 - err / var : 0.0;
     }
     results.push_back(res);
   }

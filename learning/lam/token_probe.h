@@ -30,7 +30,7 @@ struct ProbeResult {
   std::string embodiment;
   bool discrete = false;
   int64_t train_pairs = 0, test_pairs = 0;
-  double score = 0;     // held-out accuracy (discrete) or mean R^2 over action dimensions
+  double score = 0;     // held-out accuracy (discrete) or variance-weighted R^2
   double baseline = 0;  // majority class share (discrete) or 0 (R^2 of the mean)
 };
 
