@@ -53,10 +53,10 @@ struct CodeStats {
 int Run(const LabelOptions& o) {
   if (o.batch < 1) throw core::ConfigError("label", "--batch", std::to_string(o.batch), ">= 1");
   lam::UseThreadsFor(lam::ComputePhase::kConvolution, o.threads);
-  lam::LatentLabeler labeler(o.lam);
+  lam::LatentLabeler labeler(lam::LoadLamFolder(o.lam));
+  const lam::LamOptions& mo = labeler.lam().model->options();
   core::LogInfo("labelling with the {} codebook of {} ({} tokens of {} codes per step)",
-                labeler.codebook(), o.lam, labeler.options().num_queries,
-                labeler.options().num_codes);
+                labeler.lam().codebook(), o.lam, mo.num_queries, mo.num_codes);
   std::map<std::pair<std::string, std::string>, CodeStats> stats;  // (file, embodiment)
   for (const std::string& file : o.data) {
     // Every demo is labelled before the file is opened for writing: a failure leaves it as it was.

@@ -16,10 +16,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "core/progress.h"
-#include "learning/lam/latent_labeler.h"
-#include "learning/lam/pair_dataset.h"
-#include "learning/lam/token_probe.h"
-#include "learning/lam/torch_threads.h"
+#include "learning/lam/lam_folder.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
@@ -50,29 +47,17 @@ void Text(cv::Mat& img, const std::string& s, cv::Point at, double scale = 0.4) 
 }
 
 int Run(const InspectOptions& o) {
-  for (const auto& [key, v] : {std::pair{"--rows", o.rows}, {"--cols", o.cols}, {"--cell", o.cell},
+  for (const auto& [key, v] : {std::pair{"--rows", o.rows},
+                               {"--cols", o.cols},
+                               {"--cell", o.cell},
                                {"--stride", o.stride}}) {
     if (v < 1) throw core::ConfigError("lam inspect", key, std::to_string(v), "must be >= 1");
   }
-  UseThreadsFor(ComputePhase::kConvolution, o.threads);
-  LatentActionModel model = LoadLam(o.lam + "/lam.pt");
-  std::unique_ptr<Backbone> backbone = LoadBackbone(o.lam + "/backbone.pt");
-  WordTokenizer words;
-  if (model->options().UsesLanguage()) words = WordTokenizer::Load(o.lam + "/vocab.txt");
-  FramePairParams pp = ReadPairParams(o.lam);
-  pp.stride = o.stride;
-  PairDataset data = PairDataset::Load(o.data, pp, backbone->image_size());
-  {
-    core::Progress progress("backbone features", data.num_frames());
-    data.ComputeFeatures(*backbone, 64, true, [&](int64_t d, int64_t) { progress.Update(d); });
-  }
-  UseThreadsFor(ComputePhase::kTransformer, o.threads);
-  const PairLabels labels =
-      LabelPairs(model, data, model->options().UsesLanguage() ? &words : nullptr);
-  const torch::Tensor tokens = (labels.tc.defined() ? labels.tc : labels.ti).contiguous();
-  const std::string codebook = labels.tc.defined()        ? "task-centric"
-                               : model->options().language ? "task-irrelevant"
-                                                           : "genie";
+  LamFolder lam = LoadLamFolder(o.lam);
+  const LabelledPairs labelled = LabelDatasets(lam, o.data, o.stride, true, o.threads);
+  const PairDataset& data = labelled.data;
+  const torch::Tensor tokens = labelled.tokens().contiguous();
+  const std::string codebook = lam.codebook();
 
   // Groups by the whole token tuple: pair ids per embodiment.
   std::map<std::vector<int64_t>, std::map<std::string, std::vector<int64_t>>> groups;
@@ -95,8 +80,9 @@ int Run(const InspectOptions& o) {
   });
   const int rows = std::min<int>(o.rows, static_cast<int>(ranked.size()));
   const int label_w = 150, pad = 6, pair_w = 2 * o.cell + 2, caption = 14;
-  const std::string title = fmt::format("{}: {} codebook, {} groups over {} pairs; cells: o_t | o_t+k",
-                                        o.lam, codebook, groups.size(), data.num_pairs());
+  const std::string title =
+      fmt::format("{}: {} codebook, {} groups over {} pairs; cells: o_t | o_t+k", o.lam, codebook,
+                  groups.size(), data.num_pairs());
   int baseline = 0;
   const int title_w = cv::getTextSize(title, cv::FONT_HERSHEY_SIMPLEX, 0.4, 1, &baseline).width;
   cv::Mat img(rows * (o.cell + caption + pad) + 30,
@@ -116,7 +102,7 @@ int Run(const InspectOptions& o) {
          {6, y + o.cell / 2 + 18});
     // Round-robin over embodiments so every one that shares the group is shown.
     std::vector<std::pair<std::string, std::vector<int64_t>>> pools(by_embodiment.begin(),
-                                                                   by_embodiment.end());
+                                                                    by_embodiment.end());
     for (auto& [e, ids] : pools) std::shuffle(ids.begin(), ids.end(), rng);
     std::string names;
     for (const auto& [e, ids] : pools) names += (names.empty() ? "" : ", ") + e;
@@ -157,6 +143,7 @@ void RegisterLamInspect(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingDirectory);
   sub->add_option("--data", o->data, "HDF5 datasets")->required()->check(CLI::ExistingFile);
+  sub->add_option("--threads", o->threads, "compute threads")->capture_default_str();
   sub->add_option("--out", o->out, "PNG to write")->capture_default_str();
   sub->add_option("--rows", o->rows, "token groups to show")->capture_default_str();
   sub->add_option("--cols", o->cols, "pairs per group")->capture_default_str();
@@ -164,6 +151,7 @@ void RegisterLamInspect(CLI::App& app) {
   sub->add_option("--stride", o->stride, "frames between pairs")->capture_default_str();
   sub->add_option("--seed", o->seed, "which pairs of a group are shown")->capture_default_str();
   SetAction(sub, [o] { return Run(*o); });
+  RegisterLamProbe(lam);
 }
 
 }  // namespace anyact::tools

@@ -15,8 +15,8 @@
 namespace anyact::tools {
 namespace {
 
-const cv::Scalar kColours[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44},  {40, 39, 214},
-                               {189, 103, 148}, {75, 86, 140}, {194, 119, 227}, {127, 127, 127}};
+const cv::Scalar kColours[] = {{180, 119, 31},  {14, 127, 255}, {44, 160, 44},   {40, 39, 214},
+                               {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {127, 127, 127}};
 constexpr int kLeft = 70, kRight = 20, kTop = 28, kBottom = 34;
 constexpr double kFont = 0.42;
 
@@ -71,8 +71,7 @@ void DrawPanel(cv::Mat& img, const Panel& p, int top, int width, int height) {
     if (points.size() == 1) cv::circle(img, points[0], 3, colour, cv::FILLED);
     cv::line(img, {legend_x, top + 14}, {legend_x + 18, top + 14}, colour, 2);
     DrawText(img, s.name, {legend_x + 22, top + 18});
-    legend_x +=
-        34 + cv::getTextSize(s.name, cv::FONT_HERSHEY_SIMPLEX, kFont, 1, &baseline).width;
+    legend_x += 34 + cv::getTextSize(s.name, cv::FONT_HERSHEY_SIMPLEX, kFont, 1, &baseline).width;
   }
 }
 

@@ -118,28 +118,6 @@ struct Usage {
   int64_t InUse() const { return counts.defined() ? (counts > 0).sum().item<int64_t>() : 0; }
 };
 
-// Held-out probes from each codebook's tokens to the true actions, one row per embodiment.
-void PrintProbes(const PairDataset& data, const PairLabels& labels, const LamOptions& mo) {
-  std::vector<std::pair<std::string, torch::Tensor>> sets;
-  const std::string ti = !mo.language ? "genie (all change)" : "TI (stage 1)";
-  sets.emplace_back(ti, labels.ti);
-  if (labels.tc.defined()) {
-    sets.emplace_back("TC (stage 2)", labels.tc);
-    sets.emplace_back("TI + TC", torch::cat({labels.ti, labels.tc + mo.num_codes}, 1));
-  }
-  std::printf(
-      "\n| tokens | embodiment | probe | held-out score | baseline | train / test pairs |\n");
-  std::printf("|---|---|---|---|---|---|\n");
-  for (const auto& [name, tokens] : sets) {
-    const int64_t k = name == "TI + TC" ? 2 * mo.num_codes : mo.num_codes;
-    for (const ProbeResult& r : ProbeTokens(data, tokens, k)) {
-      std::printf("| %s | %s | %s | %.3f | %.3f | %lld / %lld |\n", name.c_str(),
-                  r.embodiment.c_str(), r.discrete ? "accuracy" : "R^2", r.score, r.baseline,
-                  static_cast<long long>(r.train_pairs), static_cast<long long>(r.test_pairs));
-    }
-  }
-}
-
 int64_t ReadStep(const fs::path& path) {
   std::ifstream in(path);
   int64_t step = 0;
@@ -389,7 +367,7 @@ int Run(const TrainLamOptions& o) {
               all_ti.Perplexity(), static_cast<long long>(all_ti.InUse()),
               static_cast<long long>(mo.num_codes), all_tc.Perplexity(),
               static_cast<long long>(all_tc.InUse()));
-  PrintProbes(data, labels, mo);
+  std::printf("%s", ProbeTable(data, labels, mo).c_str());
   std::printf(
       "\nwrote %s/{lam.pt,backbone.pt,losses.csv,losses.png,train_config.yaml%s}; %lld pairs "
       "labelled\n",

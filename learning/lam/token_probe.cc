@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 
+#include <fmt/format.h>
+
 namespace anyact::learning::lam {
 namespace {
 
@@ -53,6 +55,31 @@ std::vector<ProbeResult> ProbeTokens(const PairDataset& data, const torch::Tenso
                                      int64_t num_codes, const ProbeOptions& options) {
   TORCH_CHECK(tokens.dim() == 2 && tokens.size(0) == data.num_pairs(), "probe: tokens ",
               tokens.sizes(), " are not pairs x N for ", data.num_pairs(), " pairs");
+  return ProbeInputs(data, OneHot(tokens.to(torch::kInt64), num_codes), options);
+}
+
+std::vector<ProbeResult> ProbeFeatureChange(const PairDataset& data, const ProbeOptions& options) {
+  std::vector<torch::Tensor> rows;
+  for (int64_t p = 0; p < data.num_pairs(); ++p) {
+    const LamEpisode& e = data.episodes()[data.EpisodeOf(p)];
+    TORCH_CHECK(e.features.defined(), "probe: call ComputeFeatures first");
+    const FramePair f = data.FramesOf(p);
+    rows.push_back((e.features[f.second] - e.features[f.first]).flatten());
+  }
+  torch::Tensor x = torch::stack(rows).to(torch::kDouble);
+  // Standardised columns (statistics of the inputs only, never of the actions), so the ridge
+  // means the same whatever the backbone's feature scale.
+  x = (x - x.mean(0)) / x.std(0).clamp_min(1e-9);
+  ProbeOptions o = options;
+  // Thousands of dense inputs need more shrinkage than one-hots: one unit per input column.
+  o.ridge = std::max(o.ridge, static_cast<double>(x.size(1)));
+  return ProbeInputs(data, torch::cat({x, torch::ones({x.size(0), 1}, torch::kDouble)}, 1), o);
+}
+
+std::vector<ProbeResult> ProbeInputs(const PairDataset& data, const torch::Tensor& x_all,
+                                     const ProbeOptions& options) {
+  TORCH_CHECK(x_all.dim() == 2 && x_all.size(0) == data.num_pairs(), "probe: inputs ",
+              x_all.sizes(), " are not pairs x F for ", data.num_pairs(), " pairs");
   // Rows of each embodiment, split by episode.
   struct Rows {
     std::vector<int64_t> train, test;
@@ -74,7 +101,6 @@ std::vector<ProbeResult> ProbeTokens(const PairDataset& data, const torch::Tenso
     (held_out ? r.test_y : r.train_y).push_back(y.to(torch::kDouble));
   }
   std::vector<ProbeResult> results;
-  const torch::Tensor x_all = OneHot(tokens.to(torch::kInt64), num_codes);
   for (auto& [name, r] : by_embodiment) {
     if (r.train.empty() || r.test.empty()) continue;
     ProbeResult res;
@@ -107,6 +133,32 @@ std::vector<ProbeResult> ProbeTokens(const PairDataset& data, const torch::Tenso
     results.push_back(res);
   }
   return results;
+}
+
+// Held-out probes from each codebook's tokens to the true actions, one row per embodiment.
+std::string ProbeTable(const PairDataset& data, const PairLabels& labels, const LamOptions& mo) {
+  std::vector<std::pair<std::string, torch::Tensor>> sets;
+  const std::string ti = !mo.language ? "genie (all change)" : "TI (stage 1)";
+  sets.emplace_back(ti, labels.ti);
+  if (labels.tc.defined()) {
+    sets.emplace_back("TC (stage 2)", labels.tc);
+    sets.emplace_back("TI + TC", torch::cat({labels.ti, labels.tc + mo.num_codes}, 1));
+  }
+  sets.emplace_back("feature change (reference)", torch::Tensor());
+  std::string table =
+      "\n| tokens | embodiment | probe | held-out score | baseline | train / test pairs |\n"
+      "|---|---|---|---|---|---|\n";
+  for (const auto& [name, tokens] : sets) {
+    const int64_t k = name == "TI + TC" ? 2 * mo.num_codes : mo.num_codes;
+    const std::vector<ProbeResult> results =
+        tokens.defined() ? ProbeTokens(data, tokens, k) : ProbeFeatureChange(data);
+    for (const ProbeResult& r : results) {
+      table += fmt::format("| {} | {} | {} | {:.3f} | {:.3f} | {} / {} |\n", name, r.embodiment,
+                           r.discrete ? "accuracy" : "R^2", r.score, r.baseline, r.train_pairs,
+                           r.test_pairs);
+    }
+  }
+  return table;
 }
 
 }  // namespace anyact::learning::lam

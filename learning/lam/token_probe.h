@@ -45,4 +45,17 @@ struct ProbeOptions {
 std::vector<ProbeResult> ProbeTokens(const PairDataset& data, const torch::Tensor& tokens,
                                      int64_t num_codes, const ProbeOptions& options = {});
 
+// The same probe on the change of the backbone features (o_t+k - o_t, all patches): what a linear
+// map can read from the frames at all, the reference the tokens' scores are measured against.
+std::vector<ProbeResult> ProbeFeatureChange(const PairDataset& data,
+                                            const ProbeOptions& options = {});
+
+// The markdown table of every probe of a model's labels, one row per token set and embodiment:
+// its own codebook(s), both side by side for stage 2, and the feature-change reference.
+std::string ProbeTable(const PairDataset& data, const PairLabels& labels, const LamOptions& mo);
+
+// The probe on any pairs x F design matrix (rows in pair order, a bias column included).
+std::vector<ProbeResult> ProbeInputs(const PairDataset& data, const torch::Tensor& inputs,
+                                     const ProbeOptions& options = {});
+
 }  // namespace anyact::learning::lam

@@ -49,11 +49,20 @@ class LamToolsTest : public ::testing::Test {
   // The toy model: small and few steps, so the test measures plumbing, not learning.
   static std::vector<std::string> Train(const std::string& stage, const std::string& out,
                                         std::vector<std::string> extra = {}) {
-    std::vector<std::string> a = {"train", "lam", "--stage", stage, "--out", dir_ + "/" + out,
-                                  "--data", File("arm7"), File("hand"), "--steps", "6",
-                                  "--batch", "4", "--log-every", "2", "--checkpoint-every", "3",
-                                  "--backbone-steps", "2", "--model-dim", "32", "--blocks", "1",
-                                  "--heads", "2", "--warmup", "1"};
+    std::vector<std::string> a = {"train",      "lam",
+                                  "--stage",    stage,
+                                  "--out",      dir_ + "/" + out,
+                                  "--data",     File("arm7"),
+                                  File("hand"), "--steps",
+                                  "6",          "--batch",
+                                  "4",          "--log-every",
+                                  "2",          "--checkpoint-every",
+                                  "3",          "--backbone-steps",
+                                  "2",          "--model-dim",
+                                  "32",         "--blocks",
+                                  "1",          "--heads",
+                                  "2",          "--warmup",
+                                  "1"};
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   }
@@ -132,6 +141,22 @@ TEST_F(LamToolsTest, GenieAndPixelTargetVariantsTrain) {
   EXPECT_NE(Slurp(last_log_).find("| TI (stage 1) | arm7 |"), std::string::npos);
   // Stage 2 keeps stage 1's pixel target.
   ASSERT_EQ(Run(Train("2", "pixels2", {"--init", dir_ + "/pixels"})), 0) << Slurp(last_log_);
+}
+
+TEST_F(LamToolsTest, ProbeComparesFoldersOnTheSameData) {
+  ASSERT_EQ(Run(Train("1", "probe1")), 0) << Slurp(last_log_);
+  ASSERT_EQ(Run(Train("1", "probe_genie",
+                      {"--variant", "genie", "--backbone", dir_ + "/probe1/backbone.pt"})),
+            0)
+      << Slurp(last_log_);
+  ASSERT_EQ(Run({"lam", "probe", "--lam", dir_ + "/probe1", dir_ + "/probe_genie", "--data",
+                 File("arm7"), File("hand")}),
+            0)
+      << Slurp(last_log_);
+  const std::string log = Slurp(last_log_);
+  EXPECT_NE(log.find("(task-irrelevant codebook)"), std::string::npos) << log;
+  EXPECT_NE(log.find("(genie codebook)"), std::string::npos) << log;
+  EXPECT_NE(log.find("| feature change (reference) | arm7 | R^2 |"), std::string::npos) << log;
 }
 
 TEST_F(LamToolsTest, BadInputIsAConfigErrorNamingTheKey) {

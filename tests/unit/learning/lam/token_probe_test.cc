@@ -59,5 +59,44 @@ TEST(TokenProbeTest, ActionTokensScoreOneConstantTokensScoreTheBaseline) {
   std::filesystem::remove(path);
 }
 
+// A test double of the backbone: one patch whose one feature is the frame's mean pixel.
+class MeanPixelBackbone : public Backbone {
+ public:
+  torch::Tensor Encode(const torch::Tensor& frames) override {
+    return frames.mean({1, 2, 3}).view({-1, 1, 1});
+  }
+  int64_t num_patches() const override { return 1; }
+  int64_t feature_dim() const override { return 1; }
+  int64_t image_size() const override { return 4; }
+  std::string name() const override { return "mean pixel"; }
+};
+
+TEST(TokenProbeTest, FeatureChangeThatIsTheSummedActionScoresOne) {
+  const std::string path = ::testing::TempDir() + "anyact_probe_features.hdf5";
+  {
+    auto w = DatasetWriter::Create(path);
+    for (int i = 0; i < 10; ++i) {
+      Demo d = MakeDemo("arm7", 2, 21, i);
+      // Frame t shows the sum of the actions before t, so o_t+k - o_t is their sum over the pair.
+      int sum = 0;
+      for (int t = 0; t < d.num_steps; ++t) {
+        std::fill_n(d.frames.begin() + t * 48, 48, static_cast<uint8_t>(sum));
+        sum += static_cast<int>(d.actions[t]);
+      }
+      w.Write(d);
+    }
+  }
+  PairDataset data = PairDataset::Load({path}, FramePairParams{}, 4);
+  MeanPixelBackbone backbone;
+  data.ComputeFeatures(backbone);
+  const auto r = ProbeFeatureChange(data);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_GT(r[0].score, 0.99);
+  // The same probe on a constant input has nothing to read.
+  const auto none = ProbeInputs(data, torch::ones({data.num_pairs(), 1}, torch::kDouble));
+  EXPECT_LT(none[0].score, 0.05);
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace anyact::learning::lam

@@ -1,0 +1,54 @@
+// anyact lam probe: do a model's tokens carry the actions? Labels every frame pair of the
+// datasets with the model and fits the held-out linear probe per embodiment (the table `train
+// lam` ends with), beside the backbone's feature change as the reference. Compare folders
+// (task-centric, task-irrelevant, Genie-style, pixel targets) on the same data.
+
+#include <cstdio>
+#include <memory>
+
+#include "core/error.h"
+#include "learning/lam/lam_folder.h"
+#include "tools/verbs.h"
+
+namespace anyact::tools {
+namespace {
+
+using namespace anyact::learning::lam;
+
+struct LamProbeOptions {
+  std::vector<std::string> lams, data;
+  int stride = 1, threads = 2;
+};
+
+int Run(const LamProbeOptions& o) {
+  if (o.stride < 1)
+    throw core::ConfigError("lam probe", "--stride", std::to_string(o.stride), "must be >= 1");
+  for (const std::string& dir : o.lams) {
+    LamFolder lam = LoadLamFolder(dir);
+    const LabelledPairs labelled = LabelDatasets(lam, o.data, o.stride, false, o.threads);
+    std::printf("\n## %s (%s codebook%s), feature MSE %.5f\n", dir.c_str(), lam.codebook().c_str(),
+                lam.model->options().target_dim > 0 ? ", pixel targets" : "",
+                labelled.labels.recon);
+    std::printf("%s", ProbeTable(labelled.data, labelled.labels, lam.model->options()).c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void RegisterLamProbe(CLI::App* lam) {
+  auto o = std::make_shared<LamProbeOptions>();
+  auto* sub = lam->add_subcommand(
+      "probe", "Held-out linear probes from each model's tokens to the true actions");
+  sub->add_option("--lam", o->lams, "`train lam` output folders")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--data", o->data, "HDF5 datasets with actions")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--stride", o->stride, "frames between pairs")->capture_default_str();
+  sub->add_option("--threads", o->threads, "compute threads")->capture_default_str();
+  SetAction(sub, [o] { return Run(*o); });
+}
+
+}  // namespace anyact::tools
