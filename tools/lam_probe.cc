@@ -26,9 +26,10 @@ int Run(const LamProbeOptions& o) {
   for (const std::string& dir : o.lams) {
     LamFolder lam = LoadLamFolder(dir);
     const LabelledPairs labelled = LabelDatasets(lam, o.data, o.stride, false, o.threads);
-    std::printf("\n## %s (%s codebook%s), feature MSE %.5f\n", dir.c_str(), lam.codebook().c_str(),
-                lam.model->options().target_dim > 0 ? ", pixel targets" : "",
-                labelled.labels.recon);
+    std::printf("\n## %s (%s codebook%s): prediction MSE %.5f, copying o_t %.5f\n", dir.c_str(),
+                lam.codebook().c_str(),
+                lam.model->options().target_dim > 0 ? ", pixel targets" : "", labelled.labels.recon,
+                labelled.labels.copy);
     std::printf("%s", ProbeTable(labelled.data, labelled.labels, lam.model->options()).c_str());
   }
   return 0;

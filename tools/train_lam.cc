@@ -358,15 +358,17 @@ int Run(const TrainLamOptions& o) {
   if (labels.tc.defined()) all_tc.Add(labels.tc, mo.num_codes);
   const double rate = static_cast<double>(step - first_step) / std::max(wall, 1e-9);
   std::printf(
-      "\n| stage | steps | wall s | steps/s | parameters | trainable | recon MSE | perplexity TI | "
-      "codes TI | perplexity TC | codes TC |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
-  std::printf("| %d | %lld | %.1f | %.2f | %lld | %lld | %.5f | %.2f | %lld/%lld | %.2f | %lld |\n",
-              mo.stage, static_cast<long long>(step - first_step), wall, rate,
-              static_cast<long long>(CountParameters(*model)),
-              static_cast<long long>(CountParameters(*model, true)), labels.recon,
-              all_ti.Perplexity(), static_cast<long long>(all_ti.InUse()),
-              static_cast<long long>(mo.num_codes), all_tc.Perplexity(),
-              static_cast<long long>(all_tc.InUse()));
+      "\n| stage | steps | wall s | steps/s | parameters | trainable | recon MSE | copy-o_t MSE | "
+      "perplexity TI | codes TI | perplexity TC | codes TC |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| %d | %lld | %.1f | %.2f | %lld | %lld | %.5f | %.5f | %.2f | %lld/%lld | %.2f | %lld |\n",
+      mo.stage, static_cast<long long>(step - first_step), wall, rate,
+      static_cast<long long>(CountParameters(*model)),
+      static_cast<long long>(CountParameters(*model, true)), labels.recon, labels.copy,
+      all_ti.Perplexity(), static_cast<long long>(all_ti.InUse()),
+      static_cast<long long>(mo.num_codes), all_tc.Perplexity(),
+      static_cast<long long>(all_tc.InUse()));
   std::printf("%s", ProbeTable(data, labels, mo).c_str());
   std::printf(
       "\nwrote %s/{lam.pt,backbone.pt,losses.csv,losses.png,train_config.yaml%s}; %lld pairs "

@@ -20,7 +20,8 @@ FramePairParams ReadPairParams(const std::string& dir) {
   } catch (const YAML::Exception& e) {
     throw core::ConfigError(file.string(), "(file)", "", e.what());
   }
-  for (auto [key, field] : {std::pair{"window_s", &p.window_s}, {"nav_rate_hz", &p.discrete_rate_hz}}) {
+  for (auto [key, field] :
+       {std::pair{"window_s", &p.window_s}, {"nav_rate_hz", &p.discrete_rate_hz}}) {
     if (!root[key]) continue;
     try {
       *field = root[key].as<double>();

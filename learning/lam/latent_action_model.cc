@@ -15,15 +15,27 @@ BlockOptions Blocks(const LamOptions& o) { return {o.model_dim, o.heads, o.ff_di
 
 // The options as one tensor (field order is the file format).
 torch::Tensor PackOptions(const LamOptions& o) {
-  return torch::tensor(
-      std::vector<double>{static_cast<double>(o.stage), o.language ? 1.0 : 0.0,
-                          double(o.feature_dim), double(o.num_patches), double(o.model_dim),
-                          double(o.heads), double(o.ff_dim), double(o.encoder_blocks),
-                          double(o.decoder_blocks), double(o.num_queries), double(o.num_codes),
-                          double(o.code_dim), o.commitment, double(o.dead_after_batches), o.dropout,
-                          double(o.vocab_size), double(o.max_words), double(o.text_layers),
-                          double(o.target_dim)},
-      torch::kDouble);
+  return torch::tensor(std::vector<double>{static_cast<double>(o.stage),
+                                           o.language ? 1.0 : 0.0,
+                                           double(o.feature_dim),
+                                           double(o.num_patches),
+                                           double(o.model_dim),
+                                           double(o.heads),
+                                           double(o.ff_dim),
+                                           double(o.encoder_blocks),
+                                           double(o.decoder_blocks),
+                                           double(o.num_queries),
+                                           double(o.num_codes),
+                                           double(o.code_dim),
+                                           o.commitment,
+                                           double(o.dead_after_batches),
+                                           o.dropout,
+                                           double(o.vocab_size),
+                                           double(o.max_words),
+                                           double(o.text_layers),
+                                           double(o.target_dim),
+                                           o.residual ? 1.0 : 0.0},
+                       torch::kDouble);
 }
 
 LamOptions UnpackOptions(const torch::Tensor& t) {
@@ -37,6 +49,7 @@ LamOptions UnpackOptions(const torch::Tensor& t) {
   o.num_codes = n(10), o.code_dim = n(11), o.commitment = v(12), o.dead_after_batches = n(13);
   o.dropout = v(14), o.vocab_size = n(15), o.max_words = n(16), o.text_layers = n(17);
   o.target_dim = t.numel() > 18 ? n(18) : 0;  // files from before the pixel-target option
+  o.residual = t.numel() > 19 && v(19) != 0;  // and from before the residual decoder
   return o;
 }
 
@@ -101,6 +114,11 @@ LatentActionModelImpl::LatentActionModelImpl(const LamOptions& options) : option
   for (int64_t i = 0; i < o.decoder_blocks; ++i) dec_layers_->push_back(MakeLayer(Blocks(o)));
   dec_norm_ = register_module("dec_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({e})));
   dec_out_ = register_module("dec_out", torch::nn::Linear(e, o.OutputDim()));
+  if (o.residual && o.target_dim == 0) {
+    torch::NoGradGuard no_grad;
+    dec_out_->weight.zero_();  // starts as "no change": the copy baseline, not noise
+    dec_out_->bias.zero_();
+  }
 }
 
 std::pair<torch::Tensor, torch::Tensor> LatentActionModelImpl::Encode(
@@ -167,6 +185,7 @@ LamOutput LatentActionModelImpl::forward(const torch::Tensor& o_t, const torch::
     actions = torch::cat({actions, post_tc_(out.tc->quantized)}, 1);
   }
   out.prediction = Decode(o_t, actions, text, text_mask);
+  if (o.residual && o.target_dim == 0) out.prediction = out.prediction + o_t;
   const torch::Tensor truth = target.defined() || o.target_dim > 0 ? target : o_tk;
   if (truth.defined()) {
     TORCH_CHECK(truth.sizes() == out.prediction.sizes(), "latent action model: target ",
@@ -233,7 +252,7 @@ LatentActionModel LoadLam(const std::string& path) {
                              ": cannot read a latent action model: " + e.what_without_backtrace());
   }
   if (!archive.try_read(kOptionsKey, packed) ||
-      (packed.numel() != PackOptions({}).numel() && packed.numel() != 18))
+      (packed.numel() > PackOptions({}).numel() || packed.numel() < 18))
     throw core::RuntimeError(path + ": not a latent action model saved by anyact");
   LatentActionModel model(UnpackOptions(packed));
   model->load(archive);

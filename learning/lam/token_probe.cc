@@ -41,11 +41,13 @@ PairLabels LabelPairs(LatentActionModel& model, const PairDataset& data,
     const LamOutput out = model->forward(b.o_t, b.o_tk, b.words, target);
     if (out.recon_loss.defined())
       labels.recon += out.recon_loss.item<double>() * static_cast<double>(ids.size());
+    labels.copy += torch::mse_loss(b.o_t, b.o_tk).item<double>() * static_cast<double>(ids.size());
     ti.push_back(out.ti.indices);
     if (out.tc) tc.push_back(out.tc->indices);
   }
   model->train(was_training);
   labels.recon /= static_cast<double>(std::max<int64_t>(data.num_pairs(), 1));
+  labels.copy /= static_cast<double>(std::max<int64_t>(data.num_pairs(), 1));
   if (!ti.empty()) labels.ti = torch::cat(ti);
   if (!tc.empty()) labels.tc = torch::cat(tc);
   return labels;

@@ -21,7 +21,8 @@ namespace anyact::learning::lam {
 struct PairLabels {
   torch::Tensor ti;  // pairs x N, stage-1 codebook
   torch::Tensor tc;  // pairs x N, stage-2 codebook (undefined for a stage-1 model)
-  double recon = 0;  // mean feature MSE of the prediction of o_t+k
+  double recon = 0;  // mean MSE of the prediction of o_t+k (features, or pixels when kept)
+  double copy = 0;   // mean feature MSE of o_t as the prediction: what the tokens must beat
 };
 PairLabels LabelPairs(LatentActionModel& model, const PairDataset& data,
                       const WordTokenizer* tokenizer, int64_t batch = 128);

@@ -35,9 +35,24 @@ LamOptions Tiny(int stage, bool language = true) {
 
 torch::Tensor Words(int64_t b) { return torch::randint(3, 10, {b, 5}, torch::kInt64); }
 
+TEST(LatentActionModelTest, ResidualDecoderStartsAsCopyingTheFirstFrame) {
+  torch::manual_seed(12);
+  LatentActionModel lam(Tiny(1));
+  const auto o_t = torch::randn({2, 9, 8}), o_tk = torch::randn({2, 9, 8});
+  LamOutput out = lam->forward(o_t, o_tk, Words(2));
+  EXPECT_TRUE(torch::equal(out.prediction, o_t));
+  EXPECT_NEAR(out.recon_loss.item<float>(), torch::mse_loss(o_t, o_tk).item<float>(), 1e-6);
+  // One step later it predicts a change.
+  out.loss.backward();
+  torch::optim::SGD(lam->parameters(), 0.1).step();
+  EXPECT_FALSE(torch::equal(lam->forward(o_t, o_tk, Words(2)).prediction, o_t));
+}
+
 TEST(LatentActionModelTest, StageOneShapesAndLanguage) {
   torch::manual_seed(10);
-  LatentActionModel lam(Tiny(1));
+  LamOptions options = Tiny(1);
+  options.residual = false;  // a zero-initialised output would hide the words at first
+  LatentActionModel lam(options);
   const auto o_t = torch::randn({3, 9, 8}), o_tk = torch::randn({3, 9, 8});
   auto words = Words(3);
   LamOutput out = lam->forward(o_t, o_tk, words);
