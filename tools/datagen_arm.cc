@@ -80,6 +80,7 @@ int RunWorker(const DatagenArmOptions& o, int k) {
   int n = 0;
   for (const ArmJob& j : todo) {
     if (SceneForJob(j, &scene)) {
+      renderer.reset();  // one GL context at a time
       renderer = std::make_unique<arm::OffscreenRenderer>(
           scene->robot().model(), arm::RenderParams{o.size, o.size, o.shadows});
     }

@@ -41,6 +41,9 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const RenderParams& p
 
 OffscreenRenderer::~OffscreenRenderer() {
   State& s = *state_;
+  // mjr_freeContext deletes GL names in whatever context is current: with another renderer's
+  // current it would delete that one's framebuffers (same ids) and leave it rendering black.
+  OSMesaMakeCurrent(s.gl, s.buffer.data(), GL_UNSIGNED_BYTE, params_.width, params_.height);
   mjr_freeContext(&s.context);
   mjv_freeScene(&s.scene);
   OSMesaDestroyContext(s.gl);

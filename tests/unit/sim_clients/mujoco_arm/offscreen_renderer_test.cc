@@ -1,5 +1,7 @@
 // Offscreen rendering on the CPU (OSMesa): the agentview camera sees the table and a red cube.
 
+#include <memory>
+
 #include <gtest/gtest.h>
 
 #include "sim_clients/mujoco_arm/arm_robot.h"
@@ -29,6 +31,23 @@ TEST(OffscreenRendererTest, AgentviewSeesTheTableAndARedCube) {
   // The bottom rows are table, the top-left corner is the dark background behind it.
   EXPECT_GT(rgb[(127 * 128 + 64) * 3], rgb[0]);
   EXPECT_THROW(renderer.Render(m, d, "nosuch", &rgb), std::exception);
+}
+
+// A renderer made while another exists, which is then destroyed, still draws (the datagen
+// worker's order when the task changes; 93% of a dataset's frames were black before the fix).
+TEST(OffscreenRendererTest, ARendererOutlivingAnEarlierOneStillDraws) {
+  ArmRobot first_robot(ArmDesignByName("arm7"), "");
+  ArmRobot second_robot(ArmDesignByName("arm6"), "");
+  auto first =
+      std::make_unique<OffscreenRenderer>(first_robot.model(), RenderParams{64, 64, false});
+  std::vector<uint8_t> rgb;
+  first->Render(first_robot.model(), first_robot.data(), "agentview", &rgb);
+  OffscreenRenderer second(second_robot.model(), {64, 64, false});
+  first.reset();
+  second.Render(second_robot.model(), second_robot.data(), "leftview", &rgb);
+  int64_t sum = 0;
+  for (uint8_t v : rgb) sum += v;
+  EXPECT_GT(sum / static_cast<int64_t>(rgb.size()), 20) << "the frame is black";
 }
 
 }  // namespace
