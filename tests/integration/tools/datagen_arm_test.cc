@@ -58,5 +58,30 @@ TEST(DatagenArmTest, WritesFilteredDemosAcrossWorkersAndResumes) {
   }
 }
 
+// Every demo has a picture, not only the first task's: a worker that moves to the next task
+// makes a new renderer (it once drew black frames from then on).
+TEST(DatagenArmTest, EveryTaskOfAWorkerGetsRenderedFrames) {
+  const std::string dir = ::testing::TempDir() + "anyact_datagen_arm_tasks";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/arm7_tasks.h5";
+  auto datagen = core::Subprocess::Start(
+      {ANYACT_BIN, "datagen", "arm", "--embodiment", "arm7", "--suite", "spatial", "--task", "0",
+       "1", "2", "--demos", "1", "--workers", "1", "--size", "32", "--out", file},
+      dir + "/datagen.txt");
+  ASSERT_EQ(datagen.Wait(300s), 0);
+  const learning::DatasetReader reader = learning::DatasetReader::Open(file);
+  ASSERT_EQ(reader.size(), 3);
+  for (int i = 0; i < 3; ++i) {
+    const learning::Demo d = reader.Read(i);
+    const size_t frame = 32 * 32 * 3;
+    for (int t : {0, d.num_steps / 2, d.num_steps - 1}) {
+      int64_t sum = 0;
+      for (size_t j = 0; j < frame; ++j) sum += d.frames[t * frame + j];
+      EXPECT_GT(sum / static_cast<int64_t>(frame), 20) << "task " << i << " step " << t;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace anyact::tools
