@@ -3,6 +3,8 @@
 // variants, `label` into the datasets (tokens from frames, actions untouched), `lam inspect`,
 // and a clear error for bad input.
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -28,7 +30,8 @@ std::string Slurp(const std::string& path) {
 class LamToolsTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = ::testing::TempDir() + "anyact_lam_tools";
+    // CTest runs each case as its own process, in parallel: one folder per process.
+    dir_ = ::testing::TempDir() + "anyact_lam_tools_" + std::to_string(getpid());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     for (const char* e : {"arm7", "hand"}) {
