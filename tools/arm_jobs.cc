@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "core/random.h"
 #include "core/subprocess.h"
 #include "sim_clients/mujoco_arm/arm_design.h"
 #include "sim_clients/mujoco_arm/suites.h"
@@ -22,6 +23,22 @@ void AddArmJobOptions(CLI::App* sub, ArmJobOptions* o, const std::string& count_
       ->capture_default_str();
   sub->add_option("--workers", o->workers, "worker processes")->capture_default_str();
   sub->add_option("--shard", o->shard, "k/n: run every n-th job from k (set for workers)");
+  sub->add_option("--variation", o->variation,
+                  "demonstrator variation of the expert, 0 (exact plans) to 1")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--seed", o->seed, "seed of the variation")->capture_default_str();
+}
+
+arm::ExpertParams ExpertParamsFor(const ArmJob& job, const ArmJobOptions& o) {
+  arm::ExpertParams p;
+  p.variation = o.variation;
+  uint64_t h = core::Fnv(&o.seed, sizeof o.seed);
+  h = core::Fnv(job.embodiment, h);
+  h = core::Fnv(job.suite, h);
+  h = core::Fnv(&job.task, sizeof job.task, h);
+  p.seed = core::Fnv(&job.init, sizeof job.init, h);
+  return p;
 }
 
 std::vector<ArmJob> ListArmJobs(const ArmJobOptions& o) {

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "sim_clients/mujoco_arm/arm_scene.h"
+#include "sim_clients/mujoco_arm/scripted_expert.h"
 
 namespace anyact::tools {
 
@@ -23,7 +24,9 @@ struct ArmJobOptions {
   std::vector<int> tasks;                        // empty: all ten
   int inits = 50;                                // initial states 0..inits-1 of each task
   int workers = 2;
-  std::string shard;  // "k/n": this process does jobs k, k+n, ... (set by the parent)
+  std::string shard;     // "k/n": this process does jobs k, k+n, ... (set by the parent)
+  double variation = 0;  // of the expert's demos (ExpertParams::variation)
+  uint64_t seed = 0;     // of that variation, mixed with each job's key
 };
 
 // `count_flag` names the per-task count of initial states (--inits, or --demos for datagen).
@@ -32,6 +35,10 @@ void AddArmJobOptions(CLI::App* sub, ArmJobOptions* o, const std::string& count_
 std::vector<ArmJob> ListArmJobs(const ArmJobOptions& o);
 // The jobs of this process's shard (all of them when there is no shard).
 std::vector<ArmJob> ShardJobs(const std::vector<ArmJob>& jobs, const std::string& shard);
+
+// The expert of a job: its variation draws seeded from the job's key and the options' seed, so
+// a worker split or a resumed run gives the same demos.
+sim::arm::ExpertParams ExpertParamsFor(const ArmJob& job, const ArmJobOptions& o);
 
 // Re-runs this program's command line once per worker with `--shard k/n` appended, each
 // worker's stdout to out_prefix + ".k"; waits for all. Returns false if any worker failed.

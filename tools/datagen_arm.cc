@@ -84,7 +84,8 @@ int RunWorker(const DatagenArmOptions& o, int k) {
       renderer = std::make_unique<arm::OffscreenRenderer>(
           scene->robot().model(), arm::RenderParams{o.size, o.size, o.shadows});
     }
-    const arm::EpisodeResult r = arm::RunExpertEpisode(scene.get(), j.init);
+    const arm::EpisodeResult r =
+        arm::RunExpertEpisode(scene.get(), j.init, ExpertParamsFor(j, o.jobs));
     learning::Demo demo;
     if (r.success) {
       demo = arm::ReplayAndRecord(scene.get(), j.init, arm::DropNoOps(r.actions), renderer.get());

@@ -31,14 +31,14 @@ struct Tally {
 };
 
 // Runs jobs and prints one line per episode: job <embodiment> <suite> <task> <init> <ok> <steps>.
-void RunJobs(const std::vector<ArmJob>& jobs, bool progress) {
+void RunJobs(const std::vector<ArmJob>& jobs, const ArmJobOptions& o, bool progress) {
   std::unique_ptr<core::Progress> bar;
   if (progress) bar = std::make_unique<core::Progress>("eval arm-expert", jobs.size());
   std::unique_ptr<arm::ArmScene> scene;  // rebuilt when the embodiment or task changes
   int done = 0;
   for (const ArmJob& j : jobs) {
     SceneForJob(j, &scene);
-    const arm::EpisodeResult r = arm::RunExpertEpisode(scene.get(), j.init);
+    const arm::EpisodeResult r = arm::RunExpertEpisode(scene.get(), j.init, ExpertParamsFor(j, o));
     std::printf("job %s %s %d %d %d %d\n", j.embodiment.c_str(), j.suite.c_str(), j.task, j.init,
                 r.success ? 1 : 0, r.steps);
     std::fflush(stdout);
@@ -49,7 +49,7 @@ void RunJobs(const std::vector<ArmJob>& jobs, bool progress) {
 int Run(const EvalArmOptions& o) {
   const std::vector<ArmJob> all = ListArmJobs(o.jobs);
   if (!o.jobs.shard.empty()) {
-    RunJobs(ShardJobs(all, o.jobs.shard), o.jobs.shard.rfind("0/", 0) == 0);
+    RunJobs(ShardJobs(all, o.jobs.shard), o.jobs, o.jobs.shard.rfind("0/", 0) == 0);
     return 0;
   }
   const std::string prefix =

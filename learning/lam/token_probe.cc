@@ -60,13 +60,16 @@ std::vector<ProbeResult> ProbeTokens(const PairDataset& data, const torch::Tenso
   return ProbeInputs(data, OneHot(tokens.to(torch::kInt64), num_codes), options);
 }
 
-std::vector<ProbeResult> ProbeFeatureChange(const PairDataset& data, const ProbeOptions& options) {
+std::vector<ProbeResult> ProbeFeatures(const PairDataset& data, FeatureInput input,
+                                       const ProbeOptions& options) {
   std::vector<torch::Tensor> rows;
   for (int64_t p = 0; p < data.num_pairs(); ++p) {
     const LamEpisode& e = data.episodes()[data.EpisodeOf(p)];
     TORCH_CHECK(e.features.defined(), "probe: call ComputeFeatures first");
     const FramePair f = data.FramesOf(p);
-    rows.push_back((e.features[f.second] - e.features[f.first]).flatten());
+    rows.push_back(input == FeatureInput::kChange
+                       ? (e.features[f.second] - e.features[f.first]).flatten()
+                       : e.features[f.first].flatten());
   }
   torch::Tensor x = torch::stack(rows).to(torch::kDouble);
   // Standardised columns (statistics of the inputs only, never of the actions), so the ridge
@@ -147,13 +150,16 @@ std::string ProbeTable(const PairDataset& data, const PairLabels& labels, const 
     sets.emplace_back("TI + TC", torch::cat({labels.ti, labels.tc + mo.num_codes}, 1));
   }
   sets.emplace_back("feature change (reference)", torch::Tensor());
+  sets.emplace_back("o_t alone (reference)", torch::Tensor());
   std::string table =
       "\n| tokens | embodiment | probe | held-out score | baseline | train / test pairs |\n"
       "|---|---|---|---|---|---|\n";
   for (const auto& [name, tokens] : sets) {
     const int64_t k = name == "TI + TC" ? 2 * mo.num_codes : mo.num_codes;
     const std::vector<ProbeResult> results =
-        tokens.defined() ? ProbeTokens(data, tokens, k) : ProbeFeatureChange(data);
+        tokens.defined() ? ProbeTokens(data, tokens, k)
+                         : ProbeFeatures(data, name.starts_with("o_t") ? FeatureInput::kCurrent
+                                                                       : FeatureInput::kChange);
     for (const ProbeResult& r : results) {
       table += fmt::format("| {} | {} | {} | {:.3f} | {:.3f} | {} / {} |\n", name, r.embodiment,
                            r.discrete ? "accuracy" : "R^2", r.score, r.baseline, r.train_pairs,

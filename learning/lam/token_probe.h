@@ -46,10 +46,16 @@ struct ProbeOptions {
 std::vector<ProbeResult> ProbeTokens(const PairDataset& data, const torch::Tensor& tokens,
                                      int64_t num_codes, const ProbeOptions& options = {});
 
-// The same probe on the change of the backbone features (o_t+k - o_t, all patches): what a linear
-// map can read from the frames at all, the reference the tokens' scores are measured against.
-std::vector<ProbeResult> ProbeFeatureChange(const PairDataset& data,
-                                            const ProbeOptions& options = {});
+// Which backbone features a reference probe reads (all patches, standardised).
+enum class FeatureInput {
+  kChange,   // o_t+k - o_t: what a linear map can read from the frames at all
+  kCurrent,  // o_t alone: how much of the action the present frame already fixes, which a
+             // decoder given o_t can predict without any token
+};
+
+// The same probe on the backbone features: the references the tokens' scores are read against.
+std::vector<ProbeResult> ProbeFeatures(const PairDataset& data, FeatureInput input,
+                                       const ProbeOptions& options = {});
 
 // The markdown table of every probe of a model's labels, one row per token set and embodiment:
 // its own codebook(s), both side by side for stage 2, and the feature-change reference.

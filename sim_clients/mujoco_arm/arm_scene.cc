@@ -8,28 +8,15 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "core/random.h"
 #include "sim_clients/mujoco_arm/predicates.h"
 #include "sim_clients/mujoco_arm/scene_xml.h"
 
 namespace anyact::sim::arm {
 namespace {
 
-uint64_t SplitMix(uint64_t* state) {
-  uint64_t z = (*state += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-// Uniform in [lo, hi), the same on every platform (unlike std's distributions).
-double Uniform(uint64_t* state, double lo, double hi) {
-  return lo + (hi - lo) * static_cast<double>(SplitMix(state) >> 11) * 0x1.0p-53;
-}
-
-uint64_t Fnv(const void* bytes, size_t n, uint64_t h = 0xcbf29ce484222325ULL) {
-  const auto* p = static_cast<const unsigned char*>(bytes);
-  for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ULL;
-  return h;
-}
+using core::Fnv;
+using core::Uniform;
 
 // LIBERO's On-regions are surfaces (the object stands on their top face); the others are
 // containers (it sits on their floor).

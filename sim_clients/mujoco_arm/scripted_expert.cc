@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/log.h"
+#include "core/random.h"
 #include "sim_clients/mujoco_arm/scene_xml.h"
 
 namespace anyact::sim::arm {
@@ -99,10 +100,15 @@ void ScriptedExpert::Reset() {
   steps_on_waypoint_ = held_steps_ = 0;
   planned_ = false;
   last_yaw_ = YawOf(scene_->robot().GripperPose());
+  rng_ = params_.seed;
 }
+
+double ScriptedExpert::Uniform(double lo, double hi) { return core::Uniform(&rng_, lo, hi); }
 
 void ScriptedExpert::Go(const std::array<double, 3>& p, double yaw, double grip, double speed,
                         double tolerance, double hold) {
+  const double v = params_.variation;
+  if (v > 0) speed *= Uniform(1 - 0.35 * v, 1 + 0.5 * v);
   queue_.push_back({p, yaw, grip, speed, tolerance, hold});
   last_yaw_ = yaw;
   cursor_ = p;
@@ -162,9 +168,25 @@ double ScriptedExpert::TransitHeight(const std::array<double, 3>& a, const std::
 void ScriptedExpert::Travel(const std::array<double, 3>& to, double yaw, double grip, double hang,
                             const std::string& held) {
   const std::array<double, 3> from = cursor_;
-  const double transit = TransitHeight(from, to, hang, held);
-  const double sl = params_.slow_speed, f = params_.fast_speed;
+  const double sl = params_.slow_speed, f = params_.fast_speed, v = params_.variation;
+  const double len = std::hypot(to[0] - from[0], to[1] - from[1]);
+  if (v <= 0 || len < 0.05) {
+    const double transit = TransitHeight(from, to, hang, held);
+    if (transit > from[2] + 0.005) Go({from[0], from[1], transit}, last_yaw_, grip, sl, 0.015);
+    Go({to[0], to[1], transit}, yaw, grip, f, 0.012);
+    if (transit > to[2] + 0.005) Go(to, yaw, grip, f, 0.01);
+    return;
+  }
+  // Bent through a via point part way across, off to one side of the line and higher.
+  const double along = Uniform(0.3, 0.7), side = Uniform(-0.06, 0.06) * v;
+  const double ux = (to[0] - from[0]) / len, uy = (to[1] - from[1]) / len;
+  std::array<double, 3> via = {from[0] + along * (to[0] - from[0]) - side * uy,
+                               from[1] + along * (to[1] - from[1]) + side * ux, 0};
+  const double transit =
+      std::max(TransitHeight(from, via, hang, held), TransitHeight(via, to, hang, held));
+  via[2] = transit + Uniform(0, 0.04) * v;
   if (transit > from[2] + 0.005) Go({from[0], from[1], transit}, last_yaw_, grip, sl, 0.015);
+  Go(via, last_yaw_ + std::remainder(yaw - last_yaw_, kPi) / 2, grip, f, 0.02);
   Go({to[0], to[1], transit}, yaw, grip, f, 0.012);
   if (transit > to[2] + 0.005) Go(to, yaw, grip, f, 0.01);
 }

@@ -5,6 +5,7 @@
 // pull, push or turn a few times.
 
 #include <array>
+#include <cstdint>
 #include <deque>
 #include <vector>
 
@@ -17,6 +18,12 @@ struct ExpertParams {
   double slow_speed = 0.10;  // near objects
   double work_speed = 0.07;  // pulling, pushing, turning
   int max_retries = 2;       // per skill
+  // Demonstrator variation, 0 (the exact plan) to 1: each waypoint's speed is scaled by a draw
+  // in [1 - 0.35 v, 1 + 0.5 v], and each crossing bends through a via point up to 6 v cm to the
+  // side and 4 v cm higher. Human demos vary like this; without it the next second is a function
+  // of the present frame, and a latent action has nothing left to say.
+  double variation = 0;
+  uint64_t seed = 0;  // of the variation draws (the same seed, the same demo)
 };
 
 class ScriptedExpert {
@@ -50,6 +57,7 @@ class ScriptedExpert {
   // held object below the grip), across, and down.
   void Travel(const std::array<double, 3>& to, double yaw, double grip, double hang,
               const std::string& held);
+  double Uniform(double lo, double hi);  // a variation draw
   double TransitHeight(const std::array<double, 3>& a, const std::array<double, 3>& b, double hang,
                        const std::string& held) const;
 
@@ -64,6 +72,7 @@ class ScriptedExpert {
   double yaw_offset_ = 0;    // gripper yaw minus the held object's yaw
   double last_yaw_ = 0;
   std::array<double, 3> cursor_{};  // where the last waypoint leaves the gripper
+  uint64_t rng_ = 0;                // SplitMix state of the variation draws
 };
 
 }  // namespace anyact::sim::arm

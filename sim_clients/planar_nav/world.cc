@@ -1,9 +1,10 @@
 #include "sim_clients/planar_nav/world.h"
 
-#include <cstring>
 #include <numbers>
 
 #include <box2d/box2d.h>
+
+#include "core/random.h"
 
 namespace anyact::sim::nav {
 namespace {
@@ -163,11 +164,7 @@ bool World::IsFree(Vec2 p, double clearance) const {
 uint64_t World::StateHash() const {
   const b2Vec2 p = agent_->GetPosition();
   const double values[3] = {p.x, p.y, yaw_};
-  unsigned char bytes[sizeof(values)];
-  std::memcpy(bytes, values, sizeof(values));
-  uint64_t h = 1469598103934665603ull;
-  for (unsigned char b : bytes) h = (h ^ b) * 1099511628211ull;
-  return h;
+  return core::Fnv(values, sizeof(values));
 }
 
 }  // namespace anyact::sim::nav

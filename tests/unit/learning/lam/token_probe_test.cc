@@ -89,9 +89,13 @@ TEST(TokenProbeTest, FeatureChangeThatIsTheSummedActionScoresOne) {
   PairDataset data = PairDataset::Load({path}, FramePairParams{}, 4);
   MeanPixelBackbone backbone;
   data.ComputeFeatures(backbone);
-  const auto r = ProbeFeatureChange(data);
+  const auto r = ProbeFeatures(data, FeatureInput::kChange);
   ASSERT_EQ(r.size(), 1u);
   EXPECT_GT(r[0].score, 0.99);
+  // o_t alone (the running sum) says little of the next actions, which cycle whatever it is.
+  const auto current = ProbeFeatures(data, FeatureInput::kCurrent);
+  ASSERT_EQ(current.size(), 1u);
+  EXPECT_LT(current[0].score, 0.5);
   // The same probe on a constant input has nothing to read.
   const auto none = ProbeInputs(data, torch::ones({data.num_pairs(), 1}, torch::kDouble));
   EXPECT_LT(none[0].score, 0.05);

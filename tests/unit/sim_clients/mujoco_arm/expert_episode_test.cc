@@ -1,6 +1,7 @@
 // The scripted expert under LIBERO's protocol on every embodiment: it solves a task, two runs
 // from the same initial state end in the same state hash, OpenVLA's no-op filter keeps what it
-// should, and the filtered replay records a demo whose sizes match the embodiment.
+// should, varied demos are fixed by their seed, and the filtered replay records a demo whose sizes
+// match the embodiment.
 
 #include <gtest/gtest.h>
 
@@ -46,6 +47,29 @@ TEST_P(ExpertEpisodeTest, FilteredReplayRecordsADemoOfTheEmbodimentsShape) {
   EXPECT_EQ(d.control_rate_hz, static_cast<float>(design.control_rate_hz));
   EXPECT_EQ(d.attributes.at("actions_used"), design.actions_recorded ? "true" : "false");
   EXPECT_EQ(d.instruction, Task("spatial", 0).instruction);
+}
+
+TEST_P(ExpertEpisodeTest, VariedDemosSolveTheTaskAndTheirSeedFixesThem) {
+  ArmScene scene(ArmDesignByName(GetParam()), Task("spatial", 0));
+  const EpisodeResult exact = RunExpertEpisode(&scene, 7);
+  ExpertParams varied;
+  varied.variation = 1;
+  varied.seed = 11;
+  const EpisodeResult a = RunExpertEpisode(&scene, 7, varied);
+  EXPECT_TRUE(a.success) << GetParam() << " in " << a.steps << " steps";
+  const EpisodeResult again = RunExpertEpisode(&scene, 7, varied);
+  EXPECT_EQ(a.final_hash, again.final_hash);
+  EXPECT_EQ(a.actions, again.actions);
+  varied.seed = 12;
+  const EpisodeResult b = RunExpertEpisode(&scene, 7, varied);
+  EXPECT_TRUE(b.success) << GetParam() << " in " << b.steps << " steps";
+  // Another seed or no variation is another path from the same start.
+  EXPECT_NE(a.actions, b.actions);
+  EXPECT_NE(a.actions, exact.actions);
+  // Variation 0 is the exact plan, whatever the seed.
+  ExpertParams zero;
+  zero.seed = 11;
+  EXPECT_EQ(RunExpertEpisode(&scene, 7, zero).actions, exact.actions);
 }
 
 INSTANTIATE_TEST_SUITE_P(Embodiments, ExpertEpisodeTest,
