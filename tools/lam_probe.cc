@@ -30,6 +30,7 @@ int Run(const LamProbeOptions& o) {
                 lam.codebook().c_str(),
                 lam.model->options().target_dim > 0 ? ", pixel targets" : "", labelled.labels.recon,
                 labelled.labels.copy);
+    std::printf("%s", ErrorTable(labelled.labels).c_str());
     std::printf("%s", ProbeTable(labelled.data, labelled.labels, lam.model->options()).c_str());
   }
   return 0;

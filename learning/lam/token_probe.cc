@@ -39,15 +39,33 @@ PairLabels LabelPairs(LatentActionModel& model, const PairDataset& data,
     if (model->options().target_dim > 0 && data.episodes().front().frames.defined())
       target = data.PixelTargets(ids, grid);
     const LamOutput out = model->forward(b.o_t, b.o_tk, b.words, target);
-    if (out.recon_loss.defined())
-      labels.recon += out.recon_loss.item<double>() * static_cast<double>(ids.size());
-    labels.copy += torch::mse_loss(b.o_t, b.o_tk).item<double>() * static_cast<double>(ids.size());
+    // Per pair: the mean squared error over patches and values.
+    const torch::Tensor copy = (b.o_t - b.o_tk).pow(2).mean({1, 2}).to(torch::kDouble);
+    torch::Tensor recon = torch::zeros_like(copy);
+    if (out.recon_loss.defined()) {
+      labels.pixels = target.defined();
+      const torch::Tensor truth = target.defined() ? target : b.o_tk;
+      recon = (out.prediction - truth).pow(2).mean({1, 2}).to(torch::kDouble);
+    }
+    labels.recon += recon.sum().item<double>();
+    labels.copy += copy.sum().item<double>();
+    for (size_t i = 0; i < ids.size(); ++i) {
+      PairLabels::Errors& e =
+          labels.by_embodiment[data.episodes()[data.EpisodeOf(ids[i])].embodiment];
+      ++e.pairs;
+      e.recon += recon[static_cast<int64_t>(i)].item<double>();
+      e.copy += copy[static_cast<int64_t>(i)].item<double>();
+    }
     ti.push_back(out.ti.indices);
     if (out.tc) tc.push_back(out.tc->indices);
   }
   model->train(was_training);
   labels.recon /= static_cast<double>(std::max<int64_t>(data.num_pairs(), 1));
   labels.copy /= static_cast<double>(std::max<int64_t>(data.num_pairs(), 1));
+  for (auto& [name, e] : labels.by_embodiment) {
+    e.recon /= static_cast<double>(e.pairs);
+    e.copy /= static_cast<double>(e.pairs);
+  }
   if (!ti.empty()) labels.ti = torch::cat(ti);
   if (!tc.empty()) labels.tc = torch::cat(tc);
   return labels;
@@ -138,6 +156,19 @@ std::vector<ProbeResult> ProbeInputs(const PairDataset& data, const torch::Tenso
     results.push_back(res);
   }
   return results;
+}
+
+std::string ErrorTable(const PairLabels& labels) {
+  std::string table =
+      "\n| embodiment | pairs | prediction MSE | copy-o_t MSE | prediction / copy |\n"
+      "|---|---|---|---|---|\n";
+  for (const auto& [name, e] : labels.by_embodiment) {
+    const std::string ratio =
+        labels.pixels || e.copy <= 0 ? "- (pixels)" : fmt::format("{:.3f}", e.recon / e.copy);
+    table +=
+        fmt::format("| {} | {} | {:.5f} | {:.5f} | {} |\n", name, e.pairs, e.recon, e.copy, ratio);
+  }
+  return table;
 }
 
 // Held-out probes from each codebook's tokens to the true actions, one row per embodiment.

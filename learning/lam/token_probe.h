@@ -7,6 +7,7 @@
 //   std::vector<ProbeResult> r = ProbeTokens(data, tokens, 16);   // tokens: pairs x N codes
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,10 +20,16 @@ namespace anyact::learning::lam {
 
 // The tokens of every pair, in eval mode and without gradient.
 struct PairLabels {
-  torch::Tensor ti;  // pairs x N, stage-1 codebook
-  torch::Tensor tc;  // pairs x N, stage-2 codebook (undefined for a stage-1 model)
-  double recon = 0;  // mean MSE of the prediction of o_t+k (features, or pixels when kept)
-  double copy = 0;   // mean feature MSE of o_t as the prediction: what the tokens must beat
+  torch::Tensor ti;     // pairs x N, stage-1 codebook
+  torch::Tensor tc;     // pairs x N, stage-2 codebook (undefined for a stage-1 model)
+  double recon = 0;     // mean MSE of the prediction of o_t+k (features, or pixels when kept)
+  double copy = 0;      // mean feature MSE of o_t as the prediction: what the tokens must beat
+  bool pixels = false;  // recon is in pixels (a pixel-target model), not comparable with copy
+  struct Errors {
+    int64_t pairs = 0;
+    double recon = 0, copy = 0;  // means, as above
+  };
+  std::map<std::string, Errors> by_embodiment;  // the same means for each embodiment's pairs
 };
 PairLabels LabelPairs(LatentActionModel& model, const PairDataset& data,
                       const WordTokenizer* tokenizer, int64_t batch = 128);
@@ -56,6 +63,9 @@ enum class FeatureInput {
 // The same probe on the backbone features: the references the tokens' scores are read against.
 std::vector<ProbeResult> ProbeFeatures(const PairDataset& data, FeatureInput input,
                                        const ProbeOptions& options = {});
+
+// The markdown table of prediction and copy MSE per embodiment: where the tokens help.
+std::string ErrorTable(const PairLabels& labels);
 
 // The markdown table of every probe of a model's labels, one row per token set and embodiment:
 // its own codebook(s), both side by side for stage 2, and the feature-change reference.

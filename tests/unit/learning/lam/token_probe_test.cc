@@ -102,5 +102,48 @@ TEST(TokenProbeTest, FeatureChangeThatIsTheSummedActionScoresOne) {
   std::filesystem::remove(path);
 }
 
+TEST(TokenProbeTest, LabelPairsSplitsThePredictionErrorsByEmbodiment) {
+  const std::string path = ::testing::TempDir() + "anyact_probe_errors.hdf5";
+  {
+    auto w = DatasetWriter::Create(path);
+    for (int i = 0; i < 8; ++i) {
+      Demo d = MakeDemo(i % 2 ? "arm7" : "planar_nav", i % 2 ? 2 : 5, 21, i);
+      int sum = 0;
+      for (int t = 0; t < d.num_steps; ++t) {
+        std::fill_n(d.frames.begin() + t * 48, 48, static_cast<uint8_t>(10 * sum));
+        sum += static_cast<int>(d.actions[t]);
+      }
+      w.Write(d);
+    }
+  }
+  PairDataset data = PairDataset::Load({path}, FramePairParams{}, 4);
+  MeanPixelBackbone backbone;
+  data.ComputeFeatures(backbone);
+  LamOptions o;
+  o.language = false;
+  o.feature_dim = o.num_patches = 1;
+  o.model_dim = 16, o.heads = 2, o.ff_dim = 32, o.code_dim = 8;
+  o.encoder_blocks = o.decoder_blocks = 1;
+  LatentActionModel lam(o);
+  const PairLabels labels = LabelPairs(lam, data, nullptr);
+  ASSERT_EQ(labels.by_embodiment.size(), 2u);
+  int64_t pairs = 0;
+  double copy = 0;
+  for (const auto& [name, e] : labels.by_embodiment) {
+    pairs += e.pairs;
+    copy += e.copy * static_cast<double>(e.pairs);
+    EXPECT_GT(e.copy, 0) << name;
+    // A new residual model predicts o_t + 0: exactly the copy baseline.
+    EXPECT_NEAR(e.recon, e.copy, 1e-6 * e.copy) << name;
+  }
+  EXPECT_EQ(pairs, data.num_pairs());
+  EXPECT_NEAR(copy / static_cast<double>(pairs), labels.copy, 1e-9);
+  EXPECT_FALSE(labels.pixels);
+  const std::string table = ErrorTable(labels);
+  EXPECT_NE(table.find("| arm7 | "), std::string::npos) << table;
+  EXPECT_NE(table.find("| 1.000 |"), std::string::npos) << table;
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace anyact::learning::lam
