@@ -34,7 +34,8 @@ torch::Tensor PackOptions(const LamOptions& o) {
                                            double(o.max_words),
                                            double(o.text_layers),
                                            double(o.target_dim),
-                                           o.residual ? 1.0 : 0.0},
+                                           o.residual ? 1.0 : 0.0,
+                                           o.difference_input ? 1.0 : 0.0},
                        torch::kDouble);
 }
 
@@ -48,8 +49,9 @@ LamOptions UnpackOptions(const torch::Tensor& t) {
   o.ff_dim = n(6), o.encoder_blocks = n(7), o.decoder_blocks = n(8), o.num_queries = n(9);
   o.num_codes = n(10), o.code_dim = n(11), o.commitment = v(12), o.dead_after_batches = n(13);
   o.dropout = v(14), o.vocab_size = n(15), o.max_words = n(16), o.text_layers = n(17);
-  o.target_dim = t.numel() > 18 ? n(18) : 0;  // files from before the pixel-target option
-  o.residual = t.numel() > 19 && v(19) != 0;  // and from before the residual decoder
+  o.target_dim = t.numel() > 18 ? n(18) : 0;          // files from before the pixel-target option
+  o.residual = t.numel() > 19 && v(19) != 0;          // and from before the residual decoder
+  o.difference_input = t.numel() > 20 && v(20) != 0;  // and from before the difference input
   return o;
 }
 
@@ -126,7 +128,8 @@ std::pair<torch::Tensor, torch::Tensor> LatentActionModelImpl::Encode(
     const torch::Tensor& text_mask) {
   const int64_t b = o_t.size(0), n = options_.num_queries;
   // Frames: B x 2 x P x E, with patch positions and which-frame embeddings.
-  torch::Tensor frames = enc_in_(torch::stack({o_t, o_tk}, 1)) + enc_pos_;
+  const torch::Tensor later = options_.difference_input ? o_tk - o_t : o_tk;
+  torch::Tensor frames = enc_in_(torch::stack({o_t, later}, 1)) + enc_pos_;
   std::vector<torch::Tensor> parts = {frames};
   // Action queries (and the instruction) join every frame's spatial sequence.
   torch::Tensor queries =

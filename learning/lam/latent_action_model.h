@@ -52,6 +52,10 @@ struct LamOptions {
   // at zero. Measured: without it a small model trained for minutes predicted worse than copying
   // o_t (feature MSE 0.0091 vs 0.0086), and its tokens carried nothing.
   bool residual = true;
+  // The encoder reads o_t and o_t+k - o_t (an invertible map of the paper's (o_t, o_t+k)), so the
+  // queries see the change at their first attention instead of assembling it across frames.
+  // Measured without it: tokens that improved the prediction 30% but read ~0 R^2 of the action.
+  bool difference_input = true;
   void Validate() const;  // throws core::ConfigError naming the key and value
   bool UsesLanguage() const { return stage == 1 && language; }
   int64_t OutputDim() const { return target_dim > 0 ? target_dim : feature_dim; }

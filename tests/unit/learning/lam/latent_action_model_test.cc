@@ -148,6 +148,14 @@ TEST(LatentActionModelTest, SaveAndLoadRoundTrip) {
   back->eval();
   const auto o_t = torch::randn({2, 9, 8}), o_tk = torch::randn({2, 9, 8});
   EXPECT_TRUE(torch::equal(s2->forward(o_t, o_tk).prediction, back->forward(o_t, o_tk).prediction));
+  EXPECT_TRUE(back->options().residual);
+  EXPECT_TRUE(back->options().difference_input);
+  // The switches are kept either way.
+  LamOptions plain = Tiny(1);
+  plain.residual = plain.difference_input = false;
+  SaveLam(LatentActionModel(plain), path);
+  EXPECT_FALSE(LoadLam(path)->options().residual);
+  EXPECT_FALSE(LoadLam(path)->options().difference_input);
   std::filesystem::remove(path);
   EXPECT_THROW(LoadLam(path), core::RuntimeError);
 }
