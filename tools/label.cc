@@ -11,6 +11,7 @@
 #include "core/log.h"
 #include "core/progress.h"
 #include "learning/datasets/hdf5_dataset.h"
+#include "learning/lam/code_usage.h"
 #include "learning/lam/latent_labeler.h"
 #include "learning/lam/torch_threads.h"
 #include "tools/verbs.h"
@@ -30,23 +31,11 @@ struct LabelOptions {
 struct CodeStats {
   int demos = 0;
   int64_t steps = 0;
-  std::vector<int64_t> counts;
+  lam::CodeUsage usage;
   void Add(const LatentLabels& l) {
-    counts.resize(static_cast<size_t>(l.num_codes));
-    for (int32_t c : l.tokens) ++counts[static_cast<size_t>(c)];
+    if (usage.counts().empty()) usage = lam::CodeUsage(l.num_codes);
+    for (int32_t c : l.tokens) usage.Add(c);
     ++demos, steps += static_cast<int64_t>(l.tokens.size()) / l.num_tokens;
-  }
-  int Used() const {
-    int n = 0;
-    for (int64_t c : counts) n += c > 0;
-    return n;
-  }
-  double Perplexity() const {
-    double total = 0, h = 0;
-    for (int64_t c : counts) total += static_cast<double>(c);
-    for (int64_t c : counts)
-      if (c > 0) h -= c / total * std::log(c / total);
-    return std::exp(h);
   }
 };
 
@@ -78,9 +67,10 @@ int Run(const LabelOptions& o) {
   std::printf("\n| file | embodiment | demos | steps | codes used | perplexity |\n");
   std::printf("|---|---|---|---|---|---|\n");
   for (const auto& [key, s] : stats) {
-    std::printf("| %s | %s | %d | %lld | %d/%zu | %.2f |\n", key.first.c_str(), key.second.c_str(),
-                s.demos, static_cast<long long>(s.steps), s.Used(), s.counts.size(),
-                s.Perplexity());
+    std::printf("| %s | %s | %d | %lld | %lld/%zu | %.2f |\n", key.first.c_str(),
+                key.second.c_str(), s.demos, static_cast<long long>(s.steps),
+                static_cast<long long>(s.usage.InUse()), s.usage.counts().size(),
+                s.usage.Perplexity());
   }
   return 0;
 }

@@ -104,20 +104,6 @@ std::unique_ptr<Backbone> PretrainBackbone(const PairDataset& data, const TrainL
 }
 
 // Code histogram of a log window.
-struct Usage {
-  torch::Tensor counts;
-  void Add(const torch::Tensor& indices, int64_t k) {
-    const torch::Tensor c = torch::bincount(indices.flatten(), {}, k);
-    counts = counts.defined() ? counts + c : c;
-  }
-  double Perplexity() const {
-    if (!counts.defined()) return 0;
-    const torch::Tensor p = counts.to(torch::kDouble) / counts.sum();
-    return std::exp(-(p * torch::log(p.clamp_min(1e-300))).sum().item<double>());
-  }
-  int64_t InUse() const { return counts.defined() ? (counts > 0).sum().item<int64_t>() : 0; }
-};
-
 int64_t ReadStep(const fs::path& path) {
   std::ifstream in(path);
   int64_t step = 0;
@@ -302,7 +288,7 @@ int Run(const TrainLamOptions& o) {
     PlotLosses(out);
   };
   model->train();
-  Usage ti, tc;
+  CodeUsage ti(mo.num_codes), tc(mo.num_codes);
   double sum[4] = {0, 0, 0, 0};
   int64_t window = 0;
   const auto start = std::chrono::steady_clock::now();
@@ -326,8 +312,8 @@ int Run(const TrainLamOptions& o) {
       opt.step();
       sum[0] += res.loss.item<double>(), sum[1] += res.recon_loss.item<double>();
       sum[2] += res.ti.loss.item<double>(), sum[3] += res.tc ? res.tc->loss.item<double>() : 0;
-      ti.Add(res.ti.indices, mo.num_codes);
-      if (res.tc) tc.Add(res.tc->indices, mo.num_codes);
+      ti.Merge(UsageOf(res.ti.indices, mo.num_codes));
+      if (res.tc) tc.Merge(UsageOf(res.tc->indices, mo.num_codes));
       ++window;
       if (step % o.log_every == 0 || step == o.steps) {
         const auto now = std::chrono::steady_clock::now();
@@ -337,7 +323,7 @@ int Run(const TrainLamOptions& o) {
             << sum[3] / w << ',' << ti.Perplexity() << ',' << ti.InUse() << ',' << tc.Perplexity()
             << ',' << tc.InUse() << ',' << lr << ',' << w / secs << '\n';
         csv.flush();
-        ti = {}, tc = {};
+        ti = CodeUsage(mo.num_codes), tc = CodeUsage(mo.num_codes);
         std::fill(std::begin(sum), std::end(sum), 0.0);
         window = 0;
         window_start = now;
@@ -353,9 +339,9 @@ int Run(const TrainLamOptions& o) {
 
   // Every pair labelled in eval mode: reconstruction, code usage and the probes.
   const PairLabels labels = LabelPairs(model, data, words);
-  Usage all_ti, all_tc;
-  all_ti.Add(labels.ti, mo.num_codes);
-  if (labels.tc.defined()) all_tc.Add(labels.tc, mo.num_codes);
+  const CodeUsage all_ti = UsageOf(labels.ti, mo.num_codes);
+  const CodeUsage all_tc =
+      labels.tc.defined() ? UsageOf(labels.tc, mo.num_codes) : CodeUsage(mo.num_codes);
   const double rate = static_cast<double>(step - first_step) / std::max(wall, 1e-9);
   std::printf(
       "\n| stage | steps | wall s | steps/s | parameters | trainable | recon MSE | copy-o_t MSE | "

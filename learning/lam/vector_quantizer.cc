@@ -90,14 +90,18 @@ void VectorQuantizerImpl::SetFrozen(bool frozen) {
   codebook_.set_requires_grad(!frozen);
 }
 
-double VectorQuantizerImpl::Perplexity(const torch::Tensor& indices) const {
-  if (indices.numel() == 0) return 0;
+CodeUsage UsageOf(const torch::Tensor& indices, int64_t num_codes) {
+  CodeUsage usage(num_codes);
+  if (indices.numel() == 0) return usage;
   const torch::Tensor counts =
-      torch::bincount(indices.flatten().to(torch::kInt64), {}, options_.num_codes)
-          .to(torch::kDouble);
-  const torch::Tensor p = counts / counts.sum();
-  const torch::Tensor h = -(p * torch::log(p.clamp_min(1e-300))).sum();
-  return std::exp(h.item<double>());
+      torch::bincount(indices.flatten().to(torch::kInt64), {}, num_codes).contiguous();
+  const auto c = counts.accessor<int64_t, 1>();
+  for (int64_t k = 0; k < c.size(0); ++k) usage.Add(k, c[k]);
+  return usage;
+}
+
+double VectorQuantizerImpl::Perplexity(const torch::Tensor& indices) const {
+  return UsageOf(indices, options_.num_codes).Perplexity();
 }
 
 int64_t VectorQuantizerImpl::CodesInUse() const { return (usage_ > 0).sum().item<int64_t>(); }

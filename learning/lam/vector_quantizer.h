@@ -11,6 +11,8 @@
 
 #include <torch/torch.h>
 
+#include "learning/lam/code_usage.h"
+
 namespace anyact::learning::lam {
 
 struct VectorQuantizerOptions {
@@ -72,5 +74,8 @@ class VectorQuantizerImpl : public torch::nn::Module {
   torch::Tensor initialized_;   // scalar int64 buffer: 1 once the codebook holds data
 };
 TORCH_MODULE(VectorQuantizer);
+
+// The usage of indices (any shape, ids in 0..num_codes-1).
+CodeUsage UsageOf(const torch::Tensor& indices, int64_t num_codes);
 
 }  // namespace anyact::learning::lam
