@@ -23,7 +23,8 @@ constexpr double kFont = 0.42;
 std::string Tick(double v) {
   if (v == 0) return "0";
   const double a = std::abs(v);
-  return a >= 1e4 || a < 1e-2 ? fmt::format("{:.0e}", v) : fmt::format("{:.3g}", v);
+  if (a >= 100 && a < 1e6) return fmt::format("{:.0f}", v);  // steps: 1125, not 1.13e+03
+  return a >= 1e6 || a < 1e-2 ? fmt::format("{:.0e}", v) : fmt::format("{:.3g}", v);
 }
 
 void DrawText(cv::Mat& img, const std::string& s, cv::Point at, cv::Scalar colour = {40, 40, 40}) {
@@ -55,7 +56,10 @@ void DrawPanel(cv::Mat& img, const Panel& p, int top, int width, int height) {
     const double fy = ymin + (ymax - ymin) * i / 4.0, fx = xmin + (xmax - xmin) * i / 4.0;
     cv::line(img, {x0, py(fy)}, {x1, py(fy)}, {225, 225, 225});
     DrawText(img, Tick(p.log_y ? std::pow(10.0, fy) : fy), {4, py(fy) + 4});
-    DrawText(img, Tick(fx), {px(fx) - 12, y1 + 16});
+    // Centred under its grid line, but inside the image (the last one used to be cut off).
+    const std::string label = Tick(fx);
+    const int w = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, kFont, 1, nullptr).width;
+    DrawText(img, label, {std::clamp(px(fx) - w / 2, 0, img.cols - w - 2), y1 + 16});
   }
   int baseline = 0;
   int legend_x =

@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help is 0; any bad command line is a configuration error, as a bad value found later is.
+    return app.exit(e) == 0 ? 0 : 2;
   }
   anyact::core::InitLogging("anyact", log_level);
   try {

@@ -1,10 +1,13 @@
 // `anyact datagen arm` as a user runs it, with two worker processes: the dataset holds one demo
 // per initial state in job order, with the embodiment's shapes, and a second run with more demos
-// resumes (the first demos are kept bit for bit, only the new ones are generated).
+// resumes (the first demos are kept bit for bit, only the new ones are generated); varied demos
+// are fixed by their seed.
 
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -81,6 +84,44 @@ TEST(DatagenArmTest, EveryTaskOfAWorkerGetsRenderedFrames) {
       EXPECT_GT(sum / static_cast<int64_t>(frame), 20) << "task " << i << " step " << t;
     }
   }
+}
+
+// A varied demo is fixed by the seed and its job, not by which worker ran it.
+TEST(DatagenArmTest, VariedDemosDependOnTheSeedNotOnTheWorkers) {
+  const std::string dir =
+      ::testing::TempDir() + "anyact_datagen_arm_varied_" + std::to_string(::getpid());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  auto run = [&](const std::string& name, const char* workers, const char* variation) {
+    const std::string file = dir + "/" + name + ".h5";
+    auto datagen = core::Subprocess::Start(
+        {ANYACT_BIN, "datagen", "arm", "--embodiment", "arm7",  "--suite",     "spatial", "--task",
+         "0",        "--demos", "2",   "--workers",    workers, "--variation", variation, "--seed",
+         "5",        "--size",  "16",  "--out",        file},
+        dir + "/" + name + ".txt");
+    EXPECT_EQ(datagen.Wait(300s), 0) << name;
+    return learning::DatasetReader::Open(file);
+  };
+  const learning::DatasetReader two = run("two_workers", "2", "1");
+  const learning::DatasetReader one = run("one_worker", "1", "1");
+  const learning::DatasetReader exact = run("exact", "1", "0");
+  ASSERT_EQ(two.size(), 2);
+  ASSERT_EQ(one.size(), 2);
+  ASSERT_EQ(exact.size(), 2);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(two.Read(i).actions, one.Read(i).actions) << "demo " << i;
+    EXPECT_NE(two.Read(i).actions, exact.Read(i).actions) << "demo " << i;
+  }
+  // A bad variation is refused before any work, naming the flag.
+  auto bad = core::Subprocess::Start({"/bin/sh", "-c",
+                                      std::string(ANYACT_BIN) +
+                                          " datagen arm --variation 1.5 --out bad.h5 >" + dir +
+                                          "/bad.txt 2>&1"});
+  EXPECT_EQ(bad.Wait(60s), 2);
+  std::ifstream log(dir + "/bad.txt");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("--variation"), std::string::npos) << text;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
