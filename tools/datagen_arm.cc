@@ -35,6 +35,7 @@ struct DatagenArmOptions {
   std::string out;
   int size = 128;
   bool shadows = false;
+  double camera_motion = 0;  // CameraMotion amplitude
 };
 
 using Key = std::tuple<std::string, std::string, int, int>;  // embodiment, suite, task, init
@@ -84,15 +85,19 @@ int RunWorker(const DatagenArmOptions& o, int k) {
       renderer = std::make_unique<arm::OffscreenRenderer>(
           scene->robot().model(), arm::RenderParams{o.size, o.size, o.shadows});
     }
-    const arm::EpisodeResult r =
-        arm::RunExpertEpisode(scene.get(), j.init, ExpertParamsFor(j, o.jobs));
+    const arm::ExpertParams expert = ExpertParamsFor(j, o.jobs);
+    const arm::EpisodeResult r = arm::RunExpertEpisode(scene.get(), j.init, expert);
     learning::Demo demo;
     if (r.success) {
-      demo = arm::ReplayAndRecord(scene.get(), j.init, arm::DropNoOps(r.actions), renderer.get());
+      // The camera's path has its own draws, apart from the expert's.
+      const arm::CameraMotion camera(o.camera_motion, expert.seed ^ 0x5bd1e995u);
+      demo = arm::ReplayAndRecord(scene.get(), j.init, arm::DropNoOps(r.actions), renderer.get(),
+                                  camera);
     }
     if (r.success && demo.success) {
       demo.embodiment_id = msg::EmbodimentIdFromName(demo.embodiment);
       demo.attributes["expert_steps"] = std::to_string(r.actions.size());
+      demo.attributes["variation"] = std::to_string(expert.variation);
       writer.Write(demo);
     } else {
       // Why it was dropped, for the summary: the expert failed, or its replay without no-ops did.
@@ -191,6 +196,10 @@ void RegisterDatagenArm(CLI::App* datagen) {
   sub->add_option("--out", o->out, "output HDF5 file (resumed if it exists)")->required();
   sub->add_option("--size", o->size, "camera image size in pixels")->capture_default_str();
   sub->add_flag("--shadows", o->shadows, "render with shadows (about 2.5x the cost)");
+  sub->add_option("--camera-motion", o->camera_motion,
+                  "a wandering camera, 0 (fixed) to 1 (+-3 cm, +-3 degrees, 0.1-0.6 Hz)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   SetAction(sub, [o] { return Run(*o); });
 }
 

@@ -50,7 +50,7 @@ std::vector<Action> DropNoOps(const std::vector<Action>& actions) {
 }
 
 learning::Demo ReplayAndRecord(ArmScene* scene, int index, const std::vector<Action>& actions,
-                               OffscreenRenderer* renderer) {
+                               OffscreenRenderer* renderer, const CameraMotion& camera) {
   ArmRobot& robot = scene->robot();
   const ArmDesign& design = robot.design();
   scene->Reset(index);
@@ -67,11 +67,13 @@ learning::Demo ReplayAndRecord(ArmScene* scene, int index, const std::vector<Act
                   {"task", scene->task().name},
                   {"init_index", std::to_string(index)},
                   {"actions_used", design.actions_recorded ? "true" : "false"},
-                  {"pretraining", design.pretraining ? "true" : "false"}};
+                  {"pretraining", design.pretraining ? "true" : "false"},
+                  {"camera_motion", std::to_string(camera.amplitude())}};
   std::vector<uint8_t> rgb;
   for (const Action& a : actions) {
     if (renderer) {
-      renderer->Render(robot.model(), robot.data(), design.camera, &rgb);
+      const double t = d.num_steps / static_cast<double>(design.control_rate_hz);
+      renderer->Render(robot.model(), robot.data(), design.camera, &rgb, camera.At(t));
       d.frames.insert(d.frames.end(), rgb.begin(), rgb.end());
     }
     const std::vector<float> proprio = robot.Proprio();

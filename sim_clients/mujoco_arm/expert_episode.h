@@ -9,6 +9,7 @@
 
 #include "learning/datasets/hdf5_dataset.h"
 #include "sim_clients/mujoco_arm/arm_scene.h"
+#include "sim_clients/mujoco_arm/camera_motion.h"
 #include "sim_clients/mujoco_arm/offscreen_renderer.h"
 #include "sim_clients/mujoco_arm/scripted_expert.h"
 
@@ -33,8 +34,9 @@ std::vector<Action> DropNoOps(const std::vector<Action>& actions);
 
 // Replays `actions` from initial state `index` (after the settle steps), recording the frame of
 // the embodiment's camera before each action, LIBERO's 8-D proprio and the action. Stops at
-// success. `renderer` may be null for action-only demos. The caller sets embodiment_id.
+// success. `renderer` may be null for action-only demos; `camera` moves the camera over the demo
+// (unmoved by default). The caller sets embodiment_id.
 learning::Demo ReplayAndRecord(ArmScene* scene, int index, const std::vector<Action>& actions,
-                               OffscreenRenderer* renderer);
+                               OffscreenRenderer* renderer, const CameraMotion& camera = {});
 
 }  // namespace anyact::sim::arm

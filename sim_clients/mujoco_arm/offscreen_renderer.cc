@@ -2,11 +2,43 @@
 
 #include <GL/osmesa.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "core/error.h"
 
 namespace anyact::sim::arm {
+namespace {
+
+// v turned by angle about the unit axis (Rodrigues).
+void Turn(float* v, const double* axis, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  const double dot = axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2];
+  const double cross[3] = {axis[1] * v[2] - axis[2] * v[1], axis[2] * v[0] - axis[0] * v[2],
+                           axis[0] * v[1] - axis[1] * v[0]};
+  for (int i = 0; i < 3; ++i)
+    v[i] = static_cast<float>(v[i] * c + cross[i] * s + axis[i] * dot * (1 - c));
+}
+
+// Moves the scene's (stereo pair of) GL cameras by offset.
+void Displace(mjvScene* scene, const CameraOffset& offset) {
+  const double up[3] = {0, 0, 1};
+  for (mjvGLCamera& cam : scene->camera) {
+    for (int i = 0; i < 3; ++i) cam.pos[i] += static_cast<float>(offset.shift[i]);
+    Turn(cam.forward, up, offset.yaw);
+    Turn(cam.up, up, offset.yaw);
+    double right[3] = {cam.forward[1] * cam.up[2] - cam.forward[2] * cam.up[1],
+                       cam.forward[2] * cam.up[0] - cam.forward[0] * cam.up[2],
+                       cam.forward[0] * cam.up[1] - cam.forward[1] * cam.up[0]};
+    const double n = std::sqrt(right[0] * right[0] + right[1] * right[1] + right[2] * right[2]);
+    if (n < 1e-9) continue;
+    for (double& r : right) r /= n;
+    Turn(cam.forward, right, offset.pitch);
+    Turn(cam.up, right, offset.pitch);
+  }
+}
+
+}  // namespace
 
 struct OffscreenRenderer::State {
   OSMesaContext gl = nullptr;
@@ -50,7 +82,7 @@ OffscreenRenderer::~OffscreenRenderer() {
 }
 
 void OffscreenRenderer::Render(const mjModel* model, mjData* data, const std::string& camera,
-                               std::vector<uint8_t>* rgb) {
+                               std::vector<uint8_t>* rgb, const CameraOffset& offset) {
   State& s = *state_;
   OSMesaMakeCurrent(s.gl, s.buffer.data(), GL_UNSIGNED_BYTE, params_.width, params_.height);
   const int cam = mj_name2id(model, mjOBJ_CAMERA, camera.c_str());
@@ -58,6 +90,7 @@ void OffscreenRenderer::Render(const mjModel* model, mjData* data, const std::st
   s.camera.type = mjCAMERA_FIXED;
   s.camera.fixedcamid = cam;
   mjv_updateScene(model, data, &s.option, nullptr, &s.camera, mjCAT_ALL, &s.scene);
+  Displace(&s.scene, offset);
   s.scene.flags[mjRND_SHADOW] = params_.shadows;
   const mjrRect viewport = {0, 0, params_.width, params_.height};
   mjr_render(viewport, &s.scene, &s.context);

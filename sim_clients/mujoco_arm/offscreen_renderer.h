@@ -10,6 +10,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "sim_clients/mujoco_arm/camera_motion.h"
+
 namespace anyact::sim::arm {
 
 struct RenderParams {
@@ -27,9 +29,10 @@ class OffscreenRenderer {
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
-  // Renders from the named camera into rgb (height x width x 3, top row first).
+  // Renders from the named camera, displaced by offset, into rgb (height x width x 3, top row
+  // first).
   void Render(const mjModel* model, mjData* data, const std::string& camera,
-              std::vector<uint8_t>* rgb);
+              std::vector<uint8_t>* rgb, const CameraOffset& offset = {});
   int width() const { return params_.width; }
   int height() const { return params_.height; }
 

@@ -1,6 +1,10 @@
-// Offscreen rendering on the CPU (OSMesa): the agentview camera sees the table and a red cube.
+// Offscreen rendering on the CPU (OSMesa): the agentview camera sees the table and a red cube,
+// and a displaced or wandering camera moves the view.
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -48,6 +52,69 @@ TEST(OffscreenRendererTest, ARendererOutlivingAnEarlierOneStillDraws) {
   int64_t sum = 0;
   for (uint8_t v : rgb) sum += v;
   EXPECT_GT(sum / static_cast<int64_t>(rgb.size()), 20) << "the frame is black";
+}
+
+// The red cube's mean pixel position (x, y) in a frame.
+std::pair<double, double> RedCentroid(const std::vector<uint8_t>& rgb, int width) {
+  double sx = 0, sy = 0, n = 0;
+  for (size_t i = 0; i < rgb.size(); i += 3) {
+    if (rgb[i] > 120 && rgb[i + 1] < 60 && rgb[i + 2] < 60) {
+      const auto p = static_cast<int>(i / 3);
+      sx += p % width, sy += p / width, ++n;
+    }
+  }
+  return {n > 0 ? sx / n : -1, n > 0 ? sy / n : -1};
+}
+
+// A displaced camera: no offset is the model's view; opposite turns move the scene opposite ways.
+TEST(OffscreenRendererTest, CameraOffsetsTurnAndShiftTheView) {
+  ArmRobot robot(ArmDesignByName("arm7"),
+                 "<body pos='0.05 0.1 0.03'><freejoint/>"
+                 "<geom type='box' size='0.03 0.03 0.03' rgba='0.9 0.1 0.1 1'/></body>");
+  OffscreenRenderer renderer(robot.model(), {96, 96, false});
+  std::vector<uint8_t> plain, still, frame;
+  renderer.Render(robot.model(), robot.data(), "agentview", &plain);
+  renderer.Render(robot.model(), robot.data(), "agentview", &still, CameraOffset{});
+  EXPECT_EQ(plain, still);
+  const auto [x0, y0] = RedCentroid(plain, 96);
+  ASSERT_GE(x0, 0) << "the cube is not in view";
+  auto centroid = [&](const CameraOffset& o) {
+    renderer.Render(robot.model(), robot.data(), "agentview", &frame, o);
+    EXPECT_NE(frame, plain);
+    return RedCentroid(frame, 96);
+  };
+  CameraOffset left, right, down, up;
+  left.yaw = 0.05, right.yaw = -0.05, down.pitch = 0.05, up.pitch = -0.05;
+  const double dx_left = centroid(left).first - x0, dx_right = centroid(right).first - x0;
+  EXPECT_LT(dx_left * dx_right, 0) << dx_left << " " << dx_right;
+  EXPECT_GT(std::abs(dx_left), 1.0);
+  const double dy_down = centroid(down).second - y0, dy_up = centroid(up).second - y0;
+  EXPECT_LT(dy_down * dy_up, 0) << dy_down << " " << dy_up;
+  CameraOffset shifted;
+  shifted.shift = {0.03, 0.03, 0.03};
+  centroid(shifted);  // differs from the plain frame
+}
+
+TEST(CameraMotionTest, BoundedSmoothAndFixedBySeed) {
+  const CameraMotion none;
+  EXPECT_EQ(none.At(1.5).yaw, 0);
+  EXPECT_EQ(none.At(1.5).shift[2], 0);
+  const CameraMotion a(1.0, 7), b(1.0, 7), c(1.0, 8);
+  double moved = 0;
+  for (double t = 0; t < 20; t += 0.05) {
+    const CameraOffset o = a.At(t), next = a.At(t + 0.05);
+    EXPECT_EQ(o.yaw, b.At(t).yaw);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_LE(std::abs(o.shift[i]), CameraMotion::kShift + 1e-12);
+      // At most 0.6 Hz: under 2 pi 0.6 kShift 0.05 s of travel per frame.
+      EXPECT_LT(std::abs(next.shift[i] - o.shift[i]), 0.006);
+    }
+    EXPECT_LE(std::abs(o.yaw), CameraMotion::kTurn + 1e-12);
+    EXPECT_LE(std::abs(o.pitch), CameraMotion::kTurn + 1e-12);
+    moved = std::max(moved, std::abs(o.shift[0]));
+  }
+  EXPECT_GT(moved, 0.3 * CameraMotion::kShift);  // it does wander
+  EXPECT_NE(a.At(3.0).pitch, c.At(3.0).pitch);
 }
 
 }  // namespace
