@@ -49,12 +49,14 @@ PairLabels LabelPairs(LatentActionModel& model, const PairDataset& data,
     }
     labels.recon += recon.sum().item<double>();
     labels.copy += copy.sum().item<double>();
+    // One read of each batch's values, not a tensor op per pair.
+    const auto r = recon.accessor<double, 1>(), c = copy.accessor<double, 1>();
     for (size_t i = 0; i < ids.size(); ++i) {
       PairLabels::Errors& e =
           labels.by_embodiment[data.episodes()[data.EpisodeOf(ids[i])].embodiment];
       ++e.pairs;
-      e.recon += recon[static_cast<int64_t>(i)].item<double>();
-      e.copy += copy[static_cast<int64_t>(i)].item<double>();
+      e.recon += r[static_cast<int64_t>(i)];
+      e.copy += c[static_cast<int64_t>(i)];
     }
     ti.push_back(out.ti.indices);
     if (out.tc) tc.push_back(out.tc->indices);
@@ -163,8 +165,9 @@ std::string ErrorTable(const PairLabels& labels) {
       "\n| embodiment | pairs | prediction MSE | copy-o_t MSE | prediction / copy |\n"
       "|---|---|---|---|---|\n";
   for (const auto& [name, e] : labels.by_embodiment) {
-    const std::string ratio =
-        labels.pixels || e.copy <= 0 ? "- (pixels)" : fmt::format("{:.3f}", e.recon / e.copy);
+    const std::string ratio = labels.pixels ? "- (pixels)"
+                              : e.copy <= 0 ? "-"
+                                            : fmt::format("{:.3f}", e.recon / e.copy);
     table +=
         fmt::format("| {} | {} | {:.5f} | {:.5f} | {} |\n", name, e.pairs, e.recon, e.copy, ratio);
   }
