@@ -1,12 +1,13 @@
 #include "sim_clients/mujoco_arm/camera_motion.h"
 
 #include <cmath>
+#include <numbers>
 
 #include "core/random.h"
 
 namespace anyact::sim::arm {
 
-constexpr double kTwoPi = 6.283185307179586;
+constexpr double kTwoPi = 2 * std::numbers::pi;
 
 CameraMotion::CameraMotion(double amplitude, uint64_t seed) : amplitude_(amplitude) {
   uint64_t rng = seed;

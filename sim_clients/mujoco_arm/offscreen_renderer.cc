@@ -2,6 +2,7 @@
 
 #include <GL/osmesa.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -10,26 +11,28 @@
 namespace anyact::sim::arm {
 namespace {
 
+template <typename A, typename B>
+std::array<double, 3> Cross(const A& a, const B& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
 // v turned by angle about the unit axis (Rodrigues).
-void Turn(float* v, const double* axis, double angle) {
+void Turn(float* v, const std::array<double, 3>& axis, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
   const double dot = axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2];
-  const double cross[3] = {axis[1] * v[2] - axis[2] * v[1], axis[2] * v[0] - axis[0] * v[2],
-                           axis[0] * v[1] - axis[1] * v[0]};
+  const std::array<double, 3> cross = Cross(axis, v);
   for (int i = 0; i < 3; ++i)
     v[i] = static_cast<float>(v[i] * c + cross[i] * s + axis[i] * dot * (1 - c));
 }
 
 // Moves the scene's (stereo pair of) GL cameras by offset.
 void Displace(mjvScene* scene, const CameraOffset& offset) {
-  const double up[3] = {0, 0, 1};
+  const std::array<double, 3> up = {0, 0, 1};
   for (mjvGLCamera& cam : scene->camera) {
     for (int i = 0; i < 3; ++i) cam.pos[i] += static_cast<float>(offset.shift[i]);
     Turn(cam.forward, up, offset.yaw);
     Turn(cam.up, up, offset.yaw);
-    double right[3] = {cam.forward[1] * cam.up[2] - cam.forward[2] * cam.up[1],
-                       cam.forward[2] * cam.up[0] - cam.forward[0] * cam.up[2],
-                       cam.forward[0] * cam.up[1] - cam.forward[1] * cam.up[0]};
+    std::array<double, 3> right = Cross(cam.forward, cam.up);
     const double n = std::sqrt(right[0] * right[0] + right[1] * right[1] + right[2] * right[2]);
     if (n < 1e-9) continue;
     for (double& r : right) r /= n;
