@@ -36,6 +36,8 @@ struct TrainLamOptions {
   int stage = 0;
   std::string variant = "univla";   // univla (language in stage 1) or genie (no language, 1 stage)
   std::string target = "features";  // what the decoder predicts: features (the paper) or pixels
+  std::string ti_encoder =
+      "shared";  // stage 2: shared (the paper's code) or frozen (see LamOptions)
   std::vector<std::string> data;
   std::string out, init, backbone;
   int64_t steps = 2000, batch = 32, warmup = 100;
@@ -59,6 +61,10 @@ void Validate(const TrainLamOptions& o) {
     throw core::ConfigError(src, "--variant", o.variant, "must be univla or genie");
   if (o.target != "features" && o.target != "pixels")
     throw core::ConfigError(src, "--target", o.target, "must be features or pixels");
+  if (o.ti_encoder != "shared" && o.ti_encoder != "frozen")
+    throw core::ConfigError(src, "--ti-encoder", o.ti_encoder, "must be shared or frozen");
+  if (o.ti_encoder == "frozen" && o.stage != 2)
+    throw core::ConfigError(src, "--ti-encoder", o.ti_encoder, "is a stage-2 choice");
   if (o.variant == "genie" && o.stage == 2)
     throw core::ConfigError(src, "--variant", o.variant, "the Genie-style model has one stage");
   if (o.stage == 2 && !o.backbone.empty())
@@ -147,7 +153,8 @@ void WriteConfig(const TrainLamOptions& o, const fs::path& path) {
       << "\nwindow_s: " << o.window_s << "\nnav_rate_hz: " << o.nav_rate_hz
       << "\nstride: " << o.stride << "\nsteps: " << o.steps << "\nbatch: " << o.batch
       << "\nlr: " << o.lr << "\nseed: " << o.seed << "\nmodel_dim: " << o.model_dim
-      << "\nblocks: " << o.blocks << "\ncodes: " << o.codes << "\ndata:\n";
+      << "\nblocks: " << o.blocks << "\ncodes: " << o.codes << "\nti_encoder: " << o.ti_encoder
+      << "\ndata:\n";
   for (const std::string& f : o.data) out << "  - \"" << f << "\"\n";
   if (!out) throw core::RuntimeError(path.string() + ": cannot write");
 }
@@ -233,7 +240,7 @@ int Run(const TrainLamOptions& o) {
   if (resuming) {
     model = resumed;
   } else if (o.stage == 2) {
-    model = MakeStage2(stage1);
+    model = MakeStage2(stage1, o.ti_encoder == "frozen");
   } else {
     LamOptions lo;
     lo.language = language;
@@ -254,11 +261,11 @@ int Run(const TrainLamOptions& o) {
     lo.vocab_size = tok.size();
     model = LatentActionModel(lo);
   }
-  if (model->options().UsesLanguage()) {
-    if (resuming) tok = WordTokenizer::Load((out / "vocab.txt").string());
+  if (model->options().ReadsWords()) {
+    if (resuming || o.stage == 2) tok = WordTokenizer::Load((init / "vocab.txt").string());
     tok.Save((out / "vocab.txt").string());
   }
-  const WordTokenizer* words = model->options().UsesLanguage() ? &tok : nullptr;
+  const WordTokenizer* words = model->options().ReadsWords() ? &tok : nullptr;
   const LamOptions& mo = model->options();
   torch::optim::AdamW opt(model->TrainableParameters(),
                           torch::optim::AdamWOptions(o.lr).weight_decay(o.weight_decay));
@@ -270,9 +277,12 @@ int Run(const TrainLamOptions& o) {
     torch::manual_seed(o.seed + static_cast<uint64_t>(step));  // new batches, still seeded
   }
   core::LogInfo("lam stage {}{}: {} parameters, {} trainable; {} pairs; backbone {} ({} x {})",
-                mo.stage, mo.UsesLanguage() ? " with language" : "", CountParameters(*model),
-                CountParameters(*model, true), data.num_pairs(), backbone->name(),
-                backbone->num_patches(), backbone->feature_dim());
+                mo.stage,
+                mo.UsesLanguage()      ? " with language"
+                : mo.frozen_ti_encoder ? " (frozen stage-1 encoder for the TI tokens)"
+                                       : "",
+                CountParameters(*model), CountParameters(*model, true), data.num_pairs(),
+                backbone->name(), backbone->num_patches(), backbone->feature_dim());
 
   UseThreadsFor(ComputePhase::kTransformer, o.threads);
   // Training, with a CSV row per log window and a checkpoint every checkpoint_every steps.
@@ -376,6 +386,10 @@ void RegisterTrainLam(CLI::App& app) {
   sub->add_option("--variant", o->variant, "univla or genie (one stage, no language)")
       ->capture_default_str();
   sub->add_option("--target", o->target, "features (the paper) or pixels (the ablation)")
+      ->capture_default_str();
+  sub->add_option("--ti-encoder", o->ti_encoder,
+                  "stage 2: shared (one encoder retrained for both codebooks, the paper's code) "
+                  "or frozen (the TI tokens stay the stage-1 model's)")
       ->capture_default_str();
   sub->add_option("--data", o->data, "HDF5 datasets (frames and instructions)")->required();
   sub->add_option("--out", o->out, "output folder")->required();

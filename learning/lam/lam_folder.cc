@@ -49,7 +49,7 @@ LamFolder LoadLamFolder(const std::string& dir) {
   f.model = LoadLam(dir + "/lam.pt");
   f.model->eval();
   f.backbone = LoadBackbone(dir + "/backbone.pt");
-  if (f.model->options().UsesLanguage()) f.words = WordTokenizer::Load(dir + "/vocab.txt");
+  if (f.model->options().ReadsWords()) f.words = WordTokenizer::Load(dir + "/vocab.txt");
   f.pairs = ReadPairParams(dir);
   return f;
 }

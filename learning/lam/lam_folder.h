@@ -28,7 +28,7 @@ struct LamFolder {
   // stage without language) or "task-irrelevant" (stage 1 of UniVLA).
   std::string codebook() const;
   const WordTokenizer* tokenizer() const {
-    return model->options().UsesLanguage() ? &words : nullptr;
+    return model->options().ReadsWords() ? &words : nullptr;
   }
 };
 

@@ -35,7 +35,8 @@ torch::Tensor PackOptions(const LamOptions& o) {
                                            double(o.text_layers),
                                            double(o.target_dim),
                                            o.residual ? 1.0 : 0.0,
-                                           o.difference_input ? 1.0 : 0.0},
+                                           o.difference_input ? 1.0 : 0.0,
+                                           o.frozen_ti_encoder ? 1.0 : 0.0},
                        torch::kDouble);
 }
 
@@ -49,9 +50,10 @@ LamOptions UnpackOptions(const torch::Tensor& t) {
   o.ff_dim = n(6), o.encoder_blocks = n(7), o.decoder_blocks = n(8), o.num_queries = n(9);
   o.num_codes = n(10), o.code_dim = n(11), o.commitment = v(12), o.dead_after_batches = n(13);
   o.dropout = v(14), o.vocab_size = n(15), o.max_words = n(16), o.text_layers = n(17);
-  o.target_dim = t.numel() > 18 ? n(18) : 0;          // files from before the pixel-target option
-  o.residual = t.numel() > 19 && v(19) != 0;          // and from before the residual decoder
-  o.difference_input = t.numel() > 20 && v(20) != 0;  // and from before the difference input
+  o.target_dim = t.numel() > 18 ? n(18) : 0;           // files from before the pixel-target option
+  o.residual = t.numel() > 19 && v(19) != 0;           // and from before the residual decoder
+  o.difference_input = t.numel() > 20 && v(20) != 0;   // and from before the difference input
+  o.frozen_ti_encoder = t.numel() > 21 && v(21) != 0;  // and from before the frozen TI encoder
   return o;
 }
 
@@ -72,7 +74,9 @@ void LamOptions::Validate() const {
   if (num_queries < 1) bad("num_queries", num_queries, "must be >= 1");
   if (code_dim < 1) bad("code_dim", code_dim, "must be >= 1");
   if (!(dropout >= 0 && dropout < 1)) bad("dropout", dropout, "must be in [0, 1)");
-  if (UsesLanguage()) {
+  if (frozen_ti_encoder && (stage != 2 || !language))
+    bad("frozen_ti_encoder", 1, "needs stage 2 of a language-conditioned stage-1 model");
+  if (ReadsWords()) {
     if (vocab_size < 4) bad("vocab_size", vocab_size, "stage 1 with language needs a vocabulary");
     if (max_words < 2) bad("max_words", max_words, "must be >= 2");
     if (text_layers < 1) bad("text_layers", text_layers, "must be >= 1");
@@ -89,14 +93,20 @@ LatentActionModelImpl::LatentActionModelImpl(const LamOptions& options) : option
   enc_in_ = register_module("enc_in", torch::nn::Linear(o.feature_dim, e));
   enc_pos_ = register_parameter("enc_pos", SmallRandom({o.num_patches, e}));
   frame_emb_ = register_parameter("frame_emb", SmallRandom({2, e}));
-  queries_ti_ = register_parameter("queries_ti", SmallRandom({n, e}));
+  if (!o.frozen_ti_encoder) queries_ti_ = register_parameter("queries_ti", SmallRandom({n, e}));
   enc_blocks_ = register_module("enc_blocks", torch::nn::ModuleList());
   for (int64_t i = 0; i < o.encoder_blocks; ++i)
     enc_blocks_->push_back(SpatialTemporalBlock(Blocks(o)));
   enc_norm_ = register_module("enc_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({e})));
-  pre_ti_ = register_module("pre_ti", torch::nn::Linear(e, o.code_dim));
+  if (o.frozen_ti_encoder) {
+    LamOptions s1 = o;
+    s1.stage = 1, s1.frozen_ti_encoder = false;
+    stage1_ = register_module("stage1", std::make_shared<LatentActionModelImpl>(s1));
+  } else {
+    pre_ti_ = register_module("pre_ti", torch::nn::Linear(e, o.code_dim));
+    vq_ti_ = register_module("vq_ti", VectorQuantizer(vq));
+  }
   post_ti_ = register_module("post_ti", torch::nn::Linear(o.code_dim, e));
-  vq_ti_ = register_module("vq_ti", VectorQuantizer(vq));
   if (o.stage == 2) {
     queries_tc_ = register_parameter("queries_tc", SmallRandom({n, e}));
     pre_tc_ = register_module("pre_tc", torch::nn::Linear(e, o.code_dim));
@@ -123,31 +133,35 @@ LatentActionModelImpl::LatentActionModelImpl(const LamOptions& options) : option
   }
 }
 
-std::pair<torch::Tensor, torch::Tensor> LatentActionModelImpl::Encode(
-    const torch::Tensor& o_t, const torch::Tensor& o_tk, const torch::Tensor& text,
-    const torch::Tensor& text_mask) {
-  const int64_t b = o_t.size(0), n = options_.num_queries;
+torch::Tensor LatentActionModelImpl::Encode(const torch::Tensor& o_t, const torch::Tensor& o_tk,
+                                            const torch::Tensor& queries, const torch::Tensor& text,
+                                            const torch::Tensor& text_mask) {
+  const int64_t b = o_t.size(0), q = queries.size(0);
   // Frames: B x 2 x P x E, with patch positions and which-frame embeddings.
   const torch::Tensor later = options_.difference_input ? o_tk - o_t : o_tk;
   torch::Tensor frames = enc_in_(torch::stack({o_t, later}, 1)) + enc_pos_;
   std::vector<torch::Tensor> parts = {frames};
   // Action queries (and the instruction) join every frame's spatial sequence.
-  torch::Tensor queries =
-      queries_tc_.defined() ? torch::cat({queries_ti_, queries_tc_}) : queries_ti_;
   parts.push_back(queries.unsqueeze(0).unsqueeze(0).expand({b, 2, -1, -1}));
   torch::Tensor mask;
   if (text.defined()) {
     parts.push_back(enc_text_(text).unsqueeze(1).expand({-1, 2, -1, -1}));
-    const int64_t s = options_.num_patches + queries.size(0);
-    mask = torch::cat({torch::zeros({b, s}, torch::kBool), text_mask}, 1);
+    mask = torch::cat({torch::zeros({b, options_.num_patches + q}, torch::kBool), text_mask}, 1);
   }
   torch::Tensor x = torch::cat(parts, 2) + frame_emb_.view({1, 2, 1, -1});
   for (const auto& block : *enc_blocks_) x = block->as<SpatialTemporalBlock>()->forward(x, mask);
   // The queries of the later frame have seen both frames (causal temporal attention).
-  const torch::Tensor actions = enc_norm_(
-      x.select(1, 1).slice(1, options_.num_patches, options_.num_patches + queries.size(0)));
-  if (!queries_tc_.defined()) return {actions, {}};
-  return {actions.slice(1, 0, n), actions.slice(1, n, 2 * n)};
+  return enc_norm_(x.select(1, 1).slice(1, options_.num_patches, options_.num_patches + q));
+}
+
+VqOutput LatentActionModelImpl::Stage1Tokens(const torch::Tensor& o_t, const torch::Tensor& o_tk,
+                                             const torch::Tensor& words) {
+  torch::Tensor text, text_mask;
+  if (options_.UsesLanguage()) {
+    text = text_->forward(words);
+    text_mask = TextEncoder::Impl::PaddingMask(words);
+  }
+  return vq_ti_->forward(pre_ti_(Encode(o_t, o_tk, queries_ti_, text, text_mask)));
 }
 
 torch::Tensor LatentActionModelImpl::Decode(const torch::Tensor& o_t, const torch::Tensor& actions,
@@ -172,16 +186,31 @@ LamOutput LatentActionModelImpl::forward(const torch::Tensor& o_t, const torch::
                   o_t.sizes() == o_tk.sizes(),
               "latent action model: features ", o_t.sizes(), " and ", o_tk.sizes(), " are not B x ",
               o.num_patches, " x ", o.feature_dim);
+  if (o.ReadsWords()) {
+    TORCH_CHECK(words.defined() && words.dim() == 2 && words.size(0) == o_t.size(0),
+                "latent action model: a language-conditioned stage 1 needs B x L word ids");
+  }
   torch::Tensor text, text_mask;
   if (o.UsesLanguage()) {
-    TORCH_CHECK(words.defined() && words.dim() == 2 && words.size(0) == o_t.size(0),
-                "latent action model: stage 1 with language needs B x L word ids");
     text = text_->forward(words);
     text_mask = TextEncoder::Impl::PaddingMask(words);
   }
-  const auto [a_ti, a_tc] = Encode(o_t, o_tk, text, text_mask);
   LamOutput out;
-  out.ti = vq_ti_->forward(pre_ti_(a_ti));
+  torch::Tensor a_tc;
+  if (stage1_) {
+    {
+      torch::NoGradGuard frozen;
+      out.ti = stage1_->Stage1Tokens(o_t, o_tk, words);
+    }
+    a_tc = Encode(o_t, o_tk, queries_tc_, text, text_mask);
+  } else {
+    const torch::Tensor queries =
+        queries_tc_.defined() ? torch::cat({queries_ti_, queries_tc_}) : queries_ti_;
+    const torch::Tensor a = Encode(o_t, o_tk, queries, text, text_mask);
+    const int64_t n = o.num_queries;
+    out.ti = vq_ti_->forward(pre_ti_(a.slice(1, 0, n)));
+    if (queries_tc_.defined()) a_tc = a.slice(1, n, 2 * n);
+  }
   torch::Tensor actions = post_ti_(out.ti.quantized);
   if (a_tc.defined()) {
     out.tc = vq_tc_->forward(pre_tc_(a_tc));
@@ -195,9 +224,12 @@ LamOutput LatentActionModelImpl::forward(const torch::Tensor& o_t, const torch::
                 truth.sizes(), " is not ", out.prediction.sizes());
     out.recon_loss = torch::mse_loss(out.prediction, truth);
   }
-  // A frozen codebook's own loss has no gradient; its commitment still keeps the encoder's
-  // stage-1 tokens near the frozen codes.
-  out.loss = vq_ti_->frozen() ? out.ti.commitment_loss : out.ti.loss;
+  // A frozen codebook's own loss has no gradient; its commitment still keeps a shared encoder's
+  // stage-1 tokens near the frozen codes. A frozen stage-1 copy gets no gradient at all.
+  if (stage1_)
+    out.loss = torch::zeros({}, o_t.options());
+  else
+    out.loss = vq_ti_->frozen() ? out.ti.commitment_loss : out.ti.loss;
   if (out.recon_loss.defined()) out.loss = out.loss + out.recon_loss;
   if (out.tc) out.loss = out.loss + out.tc->loss;
   return out;
@@ -213,13 +245,25 @@ void LatentActionModelImpl::CopyMatchingFrom(const LatentActionModelImpl& src) {
   };
   copy(src.named_parameters(), named_parameters());
   copy(src.named_buffers(), named_buffers());
+  if (stage1_ && src.options().stage == 1) stage1_->CopyMatchingFrom(src);
 }
 
 void LatentActionModelImpl::FreezeStage1() {
+  for (auto& p : post_ti_->parameters()) p.set_requires_grad(false);
+  if (stage1_) {
+    for (auto& p : stage1_->parameters()) p.set_requires_grad(false);
+    stage1_->vq_ti_->SetFrozen(true);
+    stage1_->eval();
+    return;
+  }
   queries_ti_.set_requires_grad(false);
   for (auto& p : pre_ti_->parameters()) p.set_requires_grad(false);
-  for (auto& p : post_ti_->parameters()) p.set_requires_grad(false);
   vq_ti_->SetFrozen(true);
+}
+
+void LatentActionModelImpl::train(bool on) {
+  torch::nn::Module::train(on);
+  if (stage1_) stage1_->eval();
 }
 
 std::vector<torch::Tensor> LatentActionModelImpl::TrainableParameters() {
@@ -229,9 +273,10 @@ std::vector<torch::Tensor> LatentActionModelImpl::TrainableParameters() {
   return out;
 }
 
-LatentActionModel MakeStage2(const LatentActionModel& stage1) {
+LatentActionModel MakeStage2(const LatentActionModel& stage1, bool frozen_ti_encoder) {
   LamOptions o = stage1->options();
   o.stage = 2;
+  o.frozen_ti_encoder = frozen_ti_encoder;
   LatentActionModel stage2(o);
   stage2->CopyMatchingFrom(*stage1);
   stage2->FreezeStage1();

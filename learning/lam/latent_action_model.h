@@ -5,7 +5,8 @@
 // transformer) predicts the patch features of o_t+k from those of o_t and the quantised tokens.
 //   Stage 1: the instruction conditions encoder and decoder; codebook = task-irrelevant change.
 //   Stage 2: stage-1 queries and quantiser frozen; N new queries and a new codebook, no language:
-//            the task-centric tokens.
+//            the task-centric tokens. With frozen_ti_encoder the whole stage-1 encoder is a
+//            frozen copy that still reads the instruction, so the TI tokens stay those of stage 1.
 //   Genie-style ablation: stage 1 with language = false (one codebook for all change).
 //
 //   LatentActionModel s1(LamOptions{.vocab_size = tok.size()});
@@ -56,8 +57,17 @@ struct LamOptions {
   // queries see the change at their first attention instead of assembling it across frames.
   // Measured without it: tokens that improved the prediction 30% but read ~0 R^2 of the action.
   bool difference_input = true;
+  // Stage 2: the task-irrelevant tokens come from a frozen copy of the whole stage-1 encoder
+  // (reading the instruction, as in stage 1), so they stay the stage-1 tokens and only the new
+  // codebook can take up what the instruction no longer tells the decoder. Off: one encoder,
+  // retrained for both query sets, as the paper's code does; the action can then move into the
+  // frozen codebook.
+  bool frozen_ti_encoder = false;
   void Validate() const;  // throws core::ConfigError naming the key and value
+  // The encoder and decoder of this model are conditioned on the instruction.
   bool UsesLanguage() const { return stage == 1 && language; }
+  // forward needs the instruction's word ids (stage 1 with language, or its frozen copy).
+  bool ReadsWords() const { return UsesLanguage() || (stage == 2 && frozen_ti_encoder); }
   int64_t OutputDim() const { return target_dim > 0 ? target_dim : feature_dim; }
 };
 
@@ -73,7 +83,7 @@ class LatentActionModelImpl : public torch::nn::Module {
  public:
   explicit LatentActionModelImpl(const LamOptions& options);
 
-  // o_t, o_tk: B x P x D; words: B x L ids (required when UsesLanguage, ignored otherwise);
+  // o_t, o_tk: B x P x D; words: B x L ids (required when ReadsWords, ignored otherwise);
   // target: B x P x target_dim for a pixel-target model (without one only the tokens are made).
   LamOutput forward(const torch::Tensor& o_t, const torch::Tensor& o_tk,
                     const torch::Tensor& words = {}, const torch::Tensor& target = {});
@@ -83,18 +93,22 @@ class LatentActionModelImpl : public torch::nn::Module {
   // Stage 2: stage-1 queries, projections and codebook get no gradient and no restarts.
   void FreezeStage1();
   std::vector<torch::Tensor> TrainableParameters();
+  // Keeps the frozen stage-1 copy (frozen_ti_encoder) in eval mode: it is never trained.
+  void train(bool on = true) override;
 
   const LamOptions& options() const { return options_; }
-  VectorQuantizer vq_ti() const { return vq_ti_; }
+  VectorQuantizer vq_ti() const { return stage1_ ? stage1_->vq_ti_ : vq_ti_; }
   VectorQuantizer vq_tc() const { return vq_tc_; }  // null in stage 1
-  torch::Tensor queries_ti() const { return queries_ti_; }
+  torch::Tensor queries_ti() const { return stage1_ ? stage1_->queries_ti_ : queries_ti_; }
 
  private:
-  // B x N x E action tokens from the encoder, for the stage-1 and (stage 2) stage-2 queries.
-  std::pair<torch::Tensor, torch::Tensor> Encode(const torch::Tensor& o_t,
-                                                 const torch::Tensor& o_tk,
-                                                 const torch::Tensor& text,
-                                                 const torch::Tensor& text_mask);
+  // B x Q x E action tokens from the encoder for the given Q x E queries.
+  torch::Tensor Encode(const torch::Tensor& o_t, const torch::Tensor& o_tk,
+                       const torch::Tensor& queries, const torch::Tensor& text,
+                       const torch::Tensor& text_mask);
+  // A stage-1 model's quantised tokens (the frozen copy's job in stage 2).
+  VqOutput Stage1Tokens(const torch::Tensor& o_t, const torch::Tensor& o_tk,
+                        const torch::Tensor& words);
   torch::Tensor Decode(const torch::Tensor& o_t, const torch::Tensor& actions,
                        const torch::Tensor& text, const torch::Tensor& text_mask);
 
@@ -116,11 +130,14 @@ class LatentActionModelImpl : public torch::nn::Module {
   torch::Tensor dec_pos_, dec_action_pos_;  // P x E, 2N x E
   torch::nn::ModuleList dec_layers_{nullptr};
   torch::nn::LayerNorm dec_norm_{nullptr};
+  // Stage 2 with frozen_ti_encoder: the stage-1 model whose encoder makes the TI tokens.
+  std::shared_ptr<LatentActionModelImpl> stage1_;
 };
 TORCH_MODULE(LatentActionModel);
 
-// A stage-2 model initialised from a trained stage-1 model, stage-1 parts frozen.
-LatentActionModel MakeStage2(const LatentActionModel& stage1);
+// A stage-2 model initialised from a trained stage-1 model, stage-1 parts frozen (with
+// frozen_ti_encoder, the stage-1 encoder and text encoder too).
+LatentActionModel MakeStage2(const LatentActionModel& stage1, bool frozen_ti_encoder = false);
 
 // Module parameters plus the options, in one file; Load throws core::RuntimeError naming path.
 void SaveLam(const LatentActionModel& model, const std::string& path);

@@ -34,7 +34,7 @@ LatentLabels LatentLabeler::Label(const Demo& demo, int64_t batch) {
   // (o_t, o_min(t+k, T-1)) for every t: the last steps see the episode's end as their future.
   const torch::Tensor later = torch::clamp(torch::arange(steps) + k, 0, steps - 1);
   torch::Tensor words;
-  if (lam_.model->options().UsesLanguage()) {
+  if (lam_.model->options().ReadsWords()) {
     const auto ids =
         lam_.words.Encode(demo.instruction, static_cast<int>(lam_.model->options().max_words));
     words = torch::tensor(ids, torch::kInt64).unsqueeze(0);

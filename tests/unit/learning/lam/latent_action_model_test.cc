@@ -114,6 +114,53 @@ TEST(LatentActionModelTest, StageTwoStepLeavesStageOneCodebookBitIdentical) {
                         2 * (o.model_dim * o.code_dim) + o.code_dim + o.model_dim);
 }
 
+TEST(LatentActionModelTest, FrozenStageOneEncoderKeepsTheStageOneTokens) {
+  torch::manual_seed(14);
+  LatentActionModel s1(Tiny(1));
+  const auto o_t = torch::randn({4, 9, 8}), o_tk = torch::randn({4, 9, 8});
+  const auto words = Words(4);
+  LatentActionModel s2 = MakeStage2(s1, true);
+  EXPECT_TRUE(s2->options().ReadsWords());
+  EXPECT_FALSE(s2->options().UsesLanguage());  // the stage-2 encoder and decoder do not
+  EXPECT_THROW(s2->forward(o_t, o_tk), c10::Error);
+  s2->train();
+  torch::optim::AdamW opt(s2->TrainableParameters(),
+                          torch::optim::AdamWOptions(1e-2).weight_decay(0.1));
+  for (int step = 0; step < 3; ++step) {
+    opt.zero_grad();
+    LamOutput out = s2->forward(o_t + 0.1 * step, o_tk, words);
+    out.loss.backward();
+    opt.step();
+  }
+  // Every stage-1 parameter is trainable in s1 and none is in s2's frozen copy.
+  const int64_t frozen = CountParameters(*s2) - CountParameters(*s2, true);
+  const LamOptions o = Tiny(2);
+  EXPECT_EQ(frozen, CountParameters(*s1) + o.model_dim * o.code_dim + o.model_dim);  // + post_ti
+  s1->eval();
+  s2->eval();
+  const LamOutput a = s1->forward(o_t, o_tk, words), b = s2->forward(o_t, o_tk, words);
+  EXPECT_TRUE(torch::equal(a.ti.indices, b.ti.indices));
+  EXPECT_TRUE(torch::equal(a.ti.quantized, b.ti.quantized));
+  ASSERT_TRUE(b.tc.has_value());
+  // Other words change the TI tokens' input but never the task-centric path.
+  auto other = words.clone();
+  other.select(1, 0).fill_(9);
+  EXPECT_TRUE(torch::equal(s2->forward(o_t, o_tk, other).tc->indices, b.tc->indices));
+  // The switch survives a save and load, with the same predictions.
+  const std::string path = ::testing::TempDir() + "anyact_lam_frozen_ti.pt";
+  SaveLam(s2, path);
+  LatentActionModel back = LoadLam(path);
+  std::filesystem::remove(path);
+  back->eval();
+  EXPECT_TRUE(back->options().frozen_ti_encoder);
+  EXPECT_EQ(CountParameters(*back, true), CountParameters(*s2, true));
+  EXPECT_TRUE(torch::equal(back->forward(o_t, o_tk, words).prediction, b.prediction));
+  // Only stage 2 of a language-conditioned model can have it.
+  LamOptions bad = Tiny(1);
+  bad.frozen_ti_encoder = true;
+  EXPECT_THROW(LatentActionModel{bad}, core::ConfigError);
+}
+
 TEST(LatentActionModelTest, LearnsAToyShift) {
   // o_t+k is o_t plus one of two offsets: the tokens must carry which one.
   torch::manual_seed(12);
