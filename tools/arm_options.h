@@ -1,11 +1,13 @@
 #pragma once
-// The options every arm verb shares: which embodiment, suite and task.
+// The options every arm verb shares: which embodiment, suite and task; and the task-irrelevant
+// motion drawn into recorded frames.
 
 #include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "core/error.h"
+#include "sim_clients/mujoco_arm/distractors.h"
 
 namespace anyact::tools {
 
@@ -19,6 +21,23 @@ inline void AddArmTaskOptions(CLI::App* sub, ArmTaskOptions* o) {
   sub->add_option("--embodiment", o->embodiment, "arm7, arm6, arm5 or hand")->capture_default_str();
   sub->add_option("--suite", o->suite, "spatial, object, goal or long")->capture_default_str();
   sub->add_option("--task", o->task, "task in the suite, 0..9")->capture_default_str();
+}
+
+// Task-irrelevant motion in the frames only: a wandering camera and wandering spheres.
+struct FrameMotionOptions {
+  double camera_motion = 0;  // CameraMotion amplitude
+  int distractors = 0;       // Distractors count
+};
+
+inline void AddFrameMotionOptions(CLI::App* sub, FrameMotionOptions* o) {
+  sub->add_option("--camera-motion", o->camera_motion,
+                  "a wandering camera, 0 (fixed) to 1 (+-3 cm, +-3 degrees, 0.1-0.6 Hz)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--distractors", o->distractors,
+                  "spheres that wander over the table in the frames only (task-irrelevant motion)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, sim::arm::Distractors::kMaxCount));
 }
 
 inline void CheckImageSize(int size, const char* verb) {

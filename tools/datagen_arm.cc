@@ -35,7 +35,7 @@ struct DatagenArmOptions {
   std::string out;
   int size = 128;
   bool shadows = false;
-  double camera_motion = 0;  // CameraMotion amplitude
+  FrameMotionOptions motion;
 };
 
 using Key = std::tuple<std::string, std::string, int, int>;  // embodiment, suite, task, init
@@ -90,9 +90,10 @@ int RunWorker(const DatagenArmOptions& o, int k) {
     learning::Demo demo;
     if (r.success) {
       // The camera's path has its own draws, apart from the expert's.
-      const arm::CameraMotion camera(o.camera_motion, expert.seed ^ 0x5bd1e995u);
+      const arm::CameraMotion camera(o.motion.camera_motion, expert.seed ^ 0x5bd1e995u);
+      const arm::Distractors distractors(o.motion.distractors, expert.seed ^ 0x27d4eb2fu);
       demo = arm::ReplayAndRecord(scene.get(), j.init, arm::DropNoOps(r.actions), renderer.get(),
-                                  camera);
+                                  camera, distractors);
     }
     if (r.success && demo.success) {
       demo.embodiment_id = msg::EmbodimentIdFromName(demo.embodiment);
@@ -196,10 +197,7 @@ void RegisterDatagenArm(CLI::App* datagen) {
   sub->add_option("--out", o->out, "output HDF5 file (resumed if it exists)")->required();
   sub->add_option("--size", o->size, "camera image size in pixels")->capture_default_str();
   sub->add_flag("--shadows", o->shadows, "render with shadows (about 2.5x the cost)");
-  sub->add_option("--camera-motion", o->camera_motion,
-                  "a wandering camera, 0 (fixed) to 1 (+-3 cm, +-3 degrees, 0.1-0.6 Hz)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
+  AddFrameMotionOptions(sub, &o->motion);
   SetAction(sub, [o] { return Run(*o); });
 }
 

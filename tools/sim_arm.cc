@@ -26,8 +26,10 @@ struct SimArmOptions {
   std::string render = "arm.png";
   int size = 224;
   bool shadows = true;
-  int sheet = 0;            // > 0: a contact sheet of that many frames of the expert's rollout
-  bool all_suites = false;  // the task's initial state in every suite, side by side
+  int sheet = 0;              // > 0: a contact sheet of that many frames of the expert's rollout
+  bool all_suites = false;    // the task's initial state in every suite, side by side
+  FrameMotionOptions motion;  // drawn into the rollout's frames
+  uint64_t seed = 1;          // of the motion's draws
 };
 
 cv::Mat ToBgr(const std::vector<uint8_t>& rgb, int size) {
@@ -86,10 +88,14 @@ int Run(const SimArmOptions& o) {
     throw core::RuntimeError("cannot open video " + o.render);
   }
   std::vector<cv::Mat> frames;
+  const arm::CameraMotion camera(o.motion.camera_motion, o.seed);
+  const arm::Distractors distractors(o.motion.distractors, o.seed);
   scene.Reset(o.init);
   for (int i = 0; i < arm::kSettleSteps; ++i) (void)scene.robot().Step(scene.robot().NoOp());
   for (size_t t = 0; t <= r.actions.size(); ++t) {
-    renderer.Render(scene.robot().model(), scene.robot().data(), design.camera, &rgb);
+    const double seconds = static_cast<double>(t) / design.control_rate_hz;
+    renderer.Render(scene.robot().model(), scene.robot().data(), design.camera, &rgb,
+                    camera.At(seconds), distractors.At(seconds));
     if (video) writer.write(ToBgr(rgb, o.size));
     const size_t n = r.actions.size() + 1;
     if (!video && (t * o.sheet) / n != ((t + 1) * o.sheet) / n)
@@ -125,6 +131,9 @@ void RegisterSimArm(CLI::App* sim) {
   sub->add_flag("!--no-shadows", o->shadows, "render without shadows");
   sub->add_option("--sheet", o->sheet, "with a .png: that many frames of the expert's rollout");
   sub->add_flag("--all-suites", o->all_suites, "the task's start in all four suites, side by side");
+  AddFrameMotionOptions(sub, &o->motion);
+  sub->add_option("--seed", o->seed, "seed of the camera's and the distractors' paths")
+      ->capture_default_str();
   SetAction(sub, [o] { return Run(*o); });
 }
 

@@ -50,7 +50,8 @@ std::vector<Action> DropNoOps(const std::vector<Action>& actions) {
 }
 
 learning::Demo ReplayAndRecord(ArmScene* scene, int index, const std::vector<Action>& actions,
-                               OffscreenRenderer* renderer, const CameraMotion& camera) {
+                               OffscreenRenderer* renderer, const CameraMotion& camera,
+                               const Distractors& distractors) {
   ArmRobot& robot = scene->robot();
   const ArmDesign& design = robot.design();
   scene->Reset(index);
@@ -68,12 +69,14 @@ learning::Demo ReplayAndRecord(ArmScene* scene, int index, const std::vector<Act
                   {"init_index", std::to_string(index)},
                   {"actions_used", design.actions_recorded ? "true" : "false"},
                   {"pretraining", design.pretraining ? "true" : "false"},
-                  {"camera_motion", std::to_string(camera.amplitude())}};
+                  {"camera_motion", std::to_string(camera.amplitude())},
+                  {"distractors", std::to_string(distractors.count())}};
   std::vector<uint8_t> rgb;
   for (const Action& a : actions) {
     if (renderer) {
       const double t = d.num_steps / static_cast<double>(design.control_rate_hz);
-      renderer->Render(robot.model(), robot.data(), design.camera, &rgb, camera.At(t));
+      renderer->Render(robot.model(), robot.data(), design.camera, &rgb, camera.At(t),
+                       distractors.At(t));
       d.frames.insert(d.frames.end(), rgb.begin(), rgb.end());
     }
     const std::vector<float> proprio = robot.Proprio();

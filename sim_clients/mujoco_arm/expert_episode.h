@@ -35,8 +35,10 @@ std::vector<Action> DropNoOps(const std::vector<Action>& actions);
 // Replays `actions` from initial state `index` (after the settle steps), recording the frame of
 // the embodiment's camera before each action, LIBERO's 8-D proprio and the action. Stops at
 // success. `renderer` may be null for action-only demos; `camera` moves the camera over the demo
-// (unmoved by default). The caller sets embodiment_id.
+// (unmoved by default) and `distractors` are drawn into its frames (none by default). The caller
+// sets embodiment_id.
 learning::Demo ReplayAndRecord(ArmScene* scene, int index, const std::vector<Action>& actions,
-                               OffscreenRenderer* renderer, const CameraMotion& camera = {});
+                               OffscreenRenderer* renderer, const CameraMotion& camera = {},
+                               const Distractors& distractors = {});
 
 }  // namespace anyact::sim::arm

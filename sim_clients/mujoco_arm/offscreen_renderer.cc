@@ -41,6 +41,18 @@ void Displace(mjvScene* scene, const CameraOffset& offset) {
   }
 }
 
+// Appends drawn-only spheres to the scene; they cast shadows like its own geoms.
+void AddSpheres(mjvScene* scene, const std::vector<VisualSphere>& spheres) {
+  const mjtNum eye[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  for (const VisualSphere& s : spheres) {
+    if (scene->ngeom >= scene->maxgeom) return;
+    const mjtNum size[3] = {s.radius, s.radius, s.radius};
+    mjvGeom* g = &scene->geoms[scene->ngeom++];
+    mjv_initGeom(g, mjGEOM_SPHERE, size, s.pos.data(), eye, s.rgba.data());
+    g->category = mjCAT_DECOR;
+  }
+}
+
 }  // namespace
 
 struct OffscreenRenderer::State {
@@ -85,7 +97,8 @@ OffscreenRenderer::~OffscreenRenderer() {
 }
 
 void OffscreenRenderer::Render(const mjModel* model, mjData* data, const std::string& camera,
-                               std::vector<uint8_t>* rgb, const CameraOffset& offset) {
+                               std::vector<uint8_t>* rgb, const CameraOffset& offset,
+                               const std::vector<VisualSphere>& extra) {
   State& s = *state_;
   OSMesaMakeCurrent(s.gl, s.buffer.data(), GL_UNSIGNED_BYTE, params_.width, params_.height);
   const int cam = mj_name2id(model, mjOBJ_CAMERA, camera.c_str());
@@ -94,6 +107,7 @@ void OffscreenRenderer::Render(const mjModel* model, mjData* data, const std::st
   s.camera.fixedcamid = cam;
   mjv_updateScene(model, data, &s.option, nullptr, &s.camera, mjCAT_ALL, &s.scene);
   Displace(&s.scene, offset);
+  AddSpheres(&s.scene, extra);
   s.scene.flags[mjRND_SHADOW] = params_.shadows;
   const mjrRect viewport = {0, 0, params_.width, params_.height};
   mjr_render(viewport, &s.scene, &s.context);

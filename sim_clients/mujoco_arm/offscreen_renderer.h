@@ -11,6 +11,7 @@
 #include <mujoco/mujoco.h>
 
 #include "sim_clients/mujoco_arm/camera_motion.h"
+#include "sim_clients/mujoco_arm/distractors.h"
 
 namespace anyact::sim::arm {
 
@@ -30,9 +31,10 @@ class OffscreenRenderer {
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
   // Renders from the named camera, displaced by offset, into rgb (height x width x 3, top row
-  // first).
+  // first), with the extra spheres drawn into the scene (as many as it has room for).
   void Render(const mjModel* model, mjData* data, const std::string& camera,
-              std::vector<uint8_t>* rgb, const CameraOffset& offset = {});
+              std::vector<uint8_t>* rgb, const CameraOffset& offset = {},
+              const std::vector<VisualSphere>& extra = {});
   int width() const { return params_.width; }
   int height() const { return params_.height; }
 

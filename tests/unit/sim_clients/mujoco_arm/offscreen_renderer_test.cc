@@ -1,12 +1,15 @@
 // Offscreen rendering on the CPU (OSMesa): the agentview camera sees the table and a red cube,
-// and a displaced or wandering camera moves the view.
+// a displaced or wandering camera moves the view, and drawn-only distractors appear where they are.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <utility>
 
 #include <gtest/gtest.h>
+
+#include "core/error.h"
 
 #include "sim_clients/mujoco_arm/arm_robot.h"
 #include "sim_clients/mujoco_arm/mujoco_model.h"
@@ -115,6 +118,64 @@ TEST(CameraMotionTest, BoundedSmoothAndFixedBySeed) {
   }
   EXPECT_GT(moved, 0.3 * CameraMotion::kShift);  // it does wander
   EXPECT_NE(a.At(3.0).pitch, c.At(3.0).pitch);
+}
+
+// The mean pixel position (x, y) of pure green pixels, and their count.
+std::array<double, 3> GreenBlob(const std::vector<uint8_t>& rgb, int width) {
+  double sx = 0, sy = 0, n = 0;
+  for (size_t i = 0; i < rgb.size(); i += 3) {
+    if (rgb[i + 1] > 120 && rgb[i] < 60 && rgb[i + 2] < 60) {
+      const auto p = static_cast<int>(i / 3);
+      sx += p % width, sy += p / width, ++n;
+    }
+  }
+  return {n > 0 ? sx / n : -1, n > 0 ? sy / n : -1, n};
+}
+
+TEST(OffscreenRendererTest, DistractorsAreDrawnWhereTheyAreAndLeaveNoTrace) {
+  ArmRobot robot(ArmDesignByName("arm7"), "");
+  OffscreenRenderer renderer(robot.model(), {96, 96, false});
+  std::vector<uint8_t> plain, frame, again;
+  renderer.Render(robot.model(), robot.data(), "agentview", &plain);
+  EXPECT_EQ(GreenBlob(plain, 96)[2], 0) << "the empty scene has green already";
+  VisualSphere s;
+  s.pos = {0.0, -0.15, 0.03};
+  s.radius = 0.03;
+  s.rgba = {0.1f, 0.9f, 0.1f, 1.0f};
+  renderer.Render(robot.model(), robot.data(), "agentview", &frame, {}, {s});
+  const auto at_left = GreenBlob(frame, 96);
+  EXPECT_GT(at_left[2], 10) << "the sphere is not in view";
+  s.pos[1] = 0.15;  // the camera at +x looks along -x: world +y is image right
+  renderer.Render(robot.model(), robot.data(), "agentview", &frame, {}, {s});
+  const auto at_right = GreenBlob(frame, 96);
+  EXPECT_GT(at_right[2], 10);
+  EXPECT_GT(at_right[0], at_left[0] + 5) << at_left[0] << " " << at_right[0];
+  // Drawn only: the next frame without it is the plain one, and the model has no new body.
+  renderer.Render(robot.model(), robot.data(), "agentview", &again);
+  EXPECT_EQ(again, plain);
+}
+
+TEST(DistractorsTest, BoundedMovingAndFixedBySeed) {
+  EXPECT_TRUE(Distractors().At(2.0).empty());
+  const Distractors a(3, 5), b(3, 5), c(3, 6);
+  ASSERT_EQ(a.At(0).size(), 3u);
+  double moved = 0;
+  for (double t = 0; t < 20; t += 0.05) {
+    const auto now = a.At(t), next = a.At(t + 0.05), same = b.At(t);
+    for (size_t i = 0; i < now.size(); ++i) {
+      EXPECT_EQ(now[i].pos, same[i].pos);
+      EXPECT_LE(std::abs(now[i].pos[0]), Distractors::kReachX + 1e-12);
+      EXPECT_LE(std::abs(now[i].pos[1]), Distractors::kReachY + 1e-12);
+      EXPECT_DOUBLE_EQ(now[i].pos[2], now[i].radius);  // on the table top
+      // At most 0.4 Hz and 15 cm: under 2 pi 0.4 0.15 0.05 s (1.9 cm) per 50 ms and axis.
+      for (int k = 0; k < 2; ++k) EXPECT_LT(std::abs(next[i].pos[k] - now[i].pos[k]), 0.019);
+      moved = std::max(moved, std::abs(now[i].pos[0] - a.At(0)[i].pos[0]));
+    }
+  }
+  EXPECT_GT(moved, 0.05);  // they do wander
+  EXPECT_NE(a.At(1.0)[0].pos, c.At(1.0)[0].pos);
+  EXPECT_THROW(Distractors(Distractors::kMaxCount + 1, 1), core::ConfigError);
+  EXPECT_THROW(Distractors(-1, 1), core::ConfigError);
 }
 
 }  // namespace
