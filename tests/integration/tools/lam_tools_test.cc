@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -152,20 +153,33 @@ TEST_F(LamToolsTest, ProbeComparesFoldersOnTheSameData) {
                       {"--variant", "genie", "--backbone", dir_ + "/probe1/backbone.pt"})),
             0)
       << Slurp(last_log_);
-  ASSERT_EQ(Run({"lam", "probe", "--lam", dir_ + "/probe1", dir_ + "/probe_genie", "--data",
-                 File("arm7"), File("hand")}),
+  // Stage 2 with the frozen stage-1 encoder reads the instruction through its stage-1 vocabulary.
+  ASSERT_EQ(Run(Train("2", "probe2f", {"--init", dir_ + "/probe1", "--ti-encoder", "frozen"})), 0)
+      << Slurp(last_log_);
+  ASSERT_EQ(Run({"lam", "probe", "--lam", dir_ + "/probe1", dir_ + "/probe_genie",
+                 dir_ + "/probe2f", "--data", File("arm7"), File("hand")}),
             0)
       << Slurp(last_log_);
   const std::string log = Slurp(last_log_);
   EXPECT_NE(log.find("(task-irrelevant codebook)"), std::string::npos) << log;
   EXPECT_NE(log.find("(genie codebook)"), std::string::npos) << log;
+  EXPECT_NE(log.find("(task-centric codebook)"), std::string::npos) << log;
   EXPECT_NE(log.find("| feature change (reference) | arm7 | R^2 |"), std::string::npos) << log;
+  // Its TI tokens are stage 1's own, so both folders' TI probe rows read the same.
+  std::vector<std::string> ti_rows;
+  std::istringstream lines(log);
+  for (std::string line; std::getline(lines, line);)
+    if (line.starts_with("| TI (stage 1) | arm7 |")) ti_rows.push_back(line);
+  ASSERT_EQ(ti_rows.size(), 2u) << log;
+  EXPECT_EQ(ti_rows[0], ti_rows[1]);
 }
 
 TEST_F(LamToolsTest, BadInputIsAConfigErrorNamingTheKey) {
   EXPECT_EQ(Run(Train("1", "bad", {"--target", "voxels"})), 2);
   EXPECT_NE(Slurp(last_log_).find("--target"), std::string::npos) << Slurp(last_log_);
   EXPECT_NE(Slurp(last_log_).find("voxels"), std::string::npos);
+  EXPECT_EQ(Run(Train("1", "bad", {"--ti-encoder", "frozen"})), 2);  // a stage-2 choice
+  EXPECT_NE(Slurp(last_log_).find("--ti-encoder"), std::string::npos) << Slurp(last_log_);
   EXPECT_EQ(Run(Train("2", "bad2", {"--init", dir_ + "/genie_missing"})), 1);
   EXPECT_NE(Slurp(last_log_).find("genie_missing"), std::string::npos) << Slurp(last_log_);
 }
