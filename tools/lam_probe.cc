@@ -3,6 +3,7 @@
 // lam` ends with), beside the backbone's feature change as the reference. Compare folders
 // (task-centric, task-irrelevant, Genie-style, pixel targets) on the same data.
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -23,7 +24,9 @@ struct LamProbeOptions {
 int Run(const LamProbeOptions& o) {
   if (o.stride < 1)
     throw core::ConfigError("lam probe", "--stride", std::to_string(o.stride), "must be >= 1");
-  for (const std::string& dir : o.lams) {
+  std::vector<std::pair<std::string, ProbeRow>> summary;
+  for (size_t i = 0; i < o.lams.size(); ++i) {
+    const std::string& dir = o.lams[i];
     LamFolder lam = LoadLamFolder(dir);
     const LabelledPairs labelled = LabelDatasets(lam, o.data, o.stride, false, o.threads);
     std::printf("\n## %s (%s codebook%s): prediction MSE %.5f, copying o_t %.5f\n", dir.c_str(),
@@ -31,8 +34,17 @@ int Run(const LamProbeOptions& o) {
                 lam.model->options().target_dim > 0 ? ", pixel targets" : "", labelled.labels.recon,
                 labelled.labels.copy);
     std::printf("%s", ErrorTable(labelled.labels).c_str());
-    std::printf("%s", ProbeTable(labelled.data, labelled.labels, lam.model->options()).c_str());
+    // The references depend on the pairs only: once, with the first model (same frame window).
+    const std::vector<ProbeRow> rows =
+        ProbeRows(labelled.data, labelled.labels, lam.model->options(), i == 0);
+    std::printf("%s", ProbeTable(rows).c_str());
+    for (const ProbeRow& row : rows)
+      summary.emplace_back(row.tokens.ends_with("(reference)") ? "-" : dir, row);
   }
+  // References last, below every model's tokens.
+  std::stable_partition(summary.begin(), summary.end(),
+                        [](const auto& mr) { return mr.first != "-"; });
+  std::printf("\n## All models, held-out score per embodiment\n%s", ProbeSummary(summary).c_str());
   return 0;
 }
 

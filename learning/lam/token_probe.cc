@@ -174,31 +174,67 @@ std::string ErrorTable(const PairLabels& labels) {
   return table;
 }
 
-// Held-out probes from each codebook's tokens to the true actions, one row per embodiment.
-std::string ProbeTable(const PairDataset& data, const PairLabels& labels, const LamOptions& mo) {
-  std::vector<std::pair<std::string, torch::Tensor>> sets;
-  const std::string ti = !mo.language ? "genie (all change)" : "TI (stage 1)";
-  sets.emplace_back(ti, labels.ti);
+std::vector<ProbeRow> ProbeRows(const PairDataset& data, const PairLabels& labels,
+                                const LamOptions& mo, bool references) {
+  std::vector<ProbeRow> rows;
+  rows.push_back({!mo.language ? "genie (all change)" : "TI (stage 1)",
+                  ProbeTokens(data, labels.ti, mo.num_codes)});
   if (labels.tc.defined()) {
-    sets.emplace_back("TC (stage 2)", labels.tc);
-    sets.emplace_back("TI + TC", torch::cat({labels.ti, labels.tc + mo.num_codes}, 1));
+    rows.push_back({"TC (stage 2)", ProbeTokens(data, labels.tc, mo.num_codes)});
+    rows.push_back(
+        {"TI + TC", ProbeTokens(data, torch::cat({labels.ti, labels.tc + mo.num_codes}, 1),
+                                2 * mo.num_codes)});
   }
-  sets.emplace_back("feature change (reference)", torch::Tensor());
-  sets.emplace_back("o_t alone (reference)", torch::Tensor());
+  if (references) {
+    rows.push_back({"feature change (reference)", ProbeFeatures(data, FeatureInput::kChange)});
+    rows.push_back({"o_t alone (reference)", ProbeFeatures(data, FeatureInput::kCurrent)});
+  }
+  return rows;
+}
+
+std::string ProbeTable(const std::vector<ProbeRow>& rows) {
   std::string table =
       "\n| tokens | embodiment | probe | held-out score | baseline | train / test pairs |\n"
       "|---|---|---|---|---|---|\n";
-  for (const auto& [name, tokens] : sets) {
-    const int64_t k = name == "TI + TC" ? 2 * mo.num_codes : mo.num_codes;
-    const std::vector<ProbeResult> results =
-        tokens.defined() ? ProbeTokens(data, tokens, k)
-                         : ProbeFeatures(data, name.starts_with("o_t") ? FeatureInput::kCurrent
-                                                                       : FeatureInput::kChange);
-    for (const ProbeResult& r : results) {
-      table += fmt::format("| {} | {} | {} | {:.3f} | {:.3f} | {} / {} |\n", name, r.embodiment,
-                           r.discrete ? "accuracy" : "R^2", r.score, r.baseline, r.train_pairs,
-                           r.test_pairs);
+  for (const ProbeRow& row : rows) {
+    for (const ProbeResult& r : row.results) {
+      table += fmt::format("| {} | {} | {} | {:.3f} | {:.3f} | {} / {} |\n", row.tokens,
+                           r.embodiment, r.discrete ? "accuracy" : "R^2", r.score, r.baseline,
+                           r.train_pairs, r.test_pairs);
     }
+  }
+  return table;
+}
+
+std::string ProbeTable(const PairDataset& data, const PairLabels& labels, const LamOptions& mo) {
+  return ProbeTable(ProbeRows(data, labels, mo));
+}
+
+std::string ProbeSummary(const std::vector<std::pair<std::string, ProbeRow>>& rows) {
+  std::vector<std::string> embodiments;  // in first-seen order
+  for (const auto& [model, row] : rows) {
+    for (const ProbeResult& r : row.results)
+      if (std::find(embodiments.begin(), embodiments.end(), r.embodiment) == embodiments.end())
+        embodiments.push_back(r.embodiment);
+  }
+  std::string table = "\n| model | tokens |", rule = "|---|---|";
+  for (const std::string& e : embodiments) {
+    const bool discrete = std::any_of(rows.begin(), rows.end(), [&](const auto& mr) {
+      return std::any_of(mr.second.results.begin(), mr.second.results.end(),
+                         [&](const ProbeResult& r) { return r.embodiment == e && r.discrete; });
+    });
+    table += fmt::format(" {} {} |", e, discrete ? "accuracy" : "R^2");
+    rule += "---|";
+  }
+  table += "\n" + rule + "\n";
+  for (const auto& [model, row] : rows) {
+    table += fmt::format("| {} | {} |", model, row.tokens);
+    for (const std::string& e : embodiments) {
+      const auto it = std::find_if(row.results.begin(), row.results.end(),
+                                   [&](const ProbeResult& r) { return r.embodiment == e; });
+      table += it == row.results.end() ? " - |" : fmt::format(" {:.3f} |", it->score);
+    }
+    table += "\n";
   }
   return table;
 }

@@ -67,9 +67,24 @@ std::vector<ProbeResult> ProbeFeatures(const PairDataset& data, FeatureInput inp
 // The markdown table of prediction and copy MSE per embodiment: where the tokens help.
 std::string ErrorTable(const PairLabels& labels);
 
-// The markdown table of every probe of a model's labels, one row per token set and embodiment:
-// its own codebook(s), both side by side for stage 2, and the feature-change reference.
+// The probes of one token set (or reference), per embodiment.
+struct ProbeRow {
+  std::string tokens;  // "TI (stage 1)", "TC (stage 2)", "TI + TC", a reference's name
+  std::vector<ProbeResult> results;
+};
+
+// Every probe of a model's labels: its own codebook(s), both side by side for stage 2, then
+// (with references) the feature-change and o_t-alone probes.
+std::vector<ProbeRow> ProbeRows(const PairDataset& data, const PairLabels& labels,
+                                const LamOptions& mo, bool references = true);
+
+// The markdown table of probe rows, one line per token set and embodiment.
+std::string ProbeTable(const std::vector<ProbeRow>& rows);
 std::string ProbeTable(const PairDataset& data, const PairLabels& labels, const LamOptions& mo);
+
+// One line per (model, token set) and one column per embodiment: the scores side by side, as
+// the paper's claim compares them. rows: (model name, row) pairs.
+std::string ProbeSummary(const std::vector<std::pair<std::string, ProbeRow>>& rows);
 
 // The probe on any pairs x F design matrix (rows in pair order, a bias column included).
 std::vector<ProbeResult> ProbeInputs(const PairDataset& data, const torch::Tensor& inputs,

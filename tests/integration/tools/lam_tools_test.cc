@@ -172,6 +172,13 @@ TEST_F(LamToolsTest, ProbeComparesFoldersOnTheSameData) {
     if (line.starts_with("| TI (stage 1) | arm7 |")) ti_rows.push_back(line);
   ASSERT_EQ(ti_rows.size(), 2u) << log;
   EXPECT_EQ(ti_rows[0], ti_rows[1]);
+  // The summary puts every model's token sets side by side, references once at the end.
+  const size_t summary = log.find("## All models");
+  ASSERT_NE(summary, std::string::npos) << log;
+  // The hand has no actions, so arm7 is the only column.
+  EXPECT_NE(log.find("| model | tokens | arm7 R^2 |\n", summary), std::string::npos) << log;
+  EXPECT_NE(log.find("/probe2f | TC (stage 2) |", summary), std::string::npos) << log;
+  EXPECT_NE(log.find("| - | o_t alone (reference) |", summary), std::string::npos) << log;
 }
 
 TEST_F(LamToolsTest, BadInputIsAConfigErrorNamingTheKey) {

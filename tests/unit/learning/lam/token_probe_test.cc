@@ -145,5 +145,15 @@ TEST(TokenProbeTest, LabelPairsSplitsThePredictionErrorsByEmbodiment) {
   std::filesystem::remove(path);
 }
 
+TEST(TokenProbeTest, SummaryPutsEachEmbodimentInAColumn) {
+  ProbeResult arm{"arm7", false, 10, 5, 0.25, 0}, nav{"planar_nav", true, 8, 4, 0.75, 0.5};
+  const std::string table = ProbeSummary(
+      {{"s2", {"TC (stage 2)", {arm, nav}}}, {"genie", {"genie (all change)", {nav}}}});
+  EXPECT_NE(table.find("| model | tokens | arm7 R^2 | planar_nav accuracy |"), std::string::npos)
+      << table;
+  EXPECT_NE(table.find("| s2 | TC (stage 2) | 0.250 | 0.750 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| genie | genie (all change) | - | 0.750 |"), std::string::npos) << table;
+}
+
 }  // namespace
 }  // namespace anyact::learning::lam
