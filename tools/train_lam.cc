@@ -36,8 +36,7 @@ struct TrainLamOptions {
   int stage = 0;
   std::string variant = "univla";   // univla (language in stage 1) or genie (no language, 1 stage)
   std::string target = "features";  // what the decoder predicts: features (the paper) or pixels
-  std::string ti_encoder =
-      "shared";  // stage 2: shared (the paper's code) or frozen (see LamOptions)
+  std::string ti_encoder;  // stage 2: frozen (empty, the default) or shared (the paper's code)
   std::vector<std::string> data;
   std::string out, init, backbone;
   int64_t steps = 2000, batch = 32, warmup = 100;
@@ -61,9 +60,9 @@ void Validate(const TrainLamOptions& o) {
     throw core::ConfigError(src, "--variant", o.variant, "must be univla or genie");
   if (o.target != "features" && o.target != "pixels")
     throw core::ConfigError(src, "--target", o.target, "must be features or pixels");
-  if (o.ti_encoder != "shared" && o.ti_encoder != "frozen")
-    throw core::ConfigError(src, "--ti-encoder", o.ti_encoder, "must be shared or frozen");
-  if (o.ti_encoder == "frozen" && o.stage != 2)
+  if (!o.ti_encoder.empty() && o.ti_encoder != "shared" && o.ti_encoder != "frozen")
+    throw core::ConfigError(src, "--ti-encoder", o.ti_encoder, "must be frozen or shared");
+  if (!o.ti_encoder.empty() && o.stage != 2)
     throw core::ConfigError(src, "--ti-encoder", o.ti_encoder, "is a stage-2 choice");
   if (o.variant == "genie" && o.stage == 2)
     throw core::ConfigError(src, "--variant", o.variant, "the Genie-style model has one stage");
@@ -153,7 +152,10 @@ void WriteConfig(const TrainLamOptions& o, const fs::path& path) {
       << "\nwindow_s: " << o.window_s << "\nnav_rate_hz: " << o.nav_rate_hz
       << "\nstride: " << o.stride << "\nsteps: " << o.steps << "\nbatch: " << o.batch
       << "\nlr: " << o.lr << "\nseed: " << o.seed << "\nmodel_dim: " << o.model_dim
-      << "\nblocks: " << o.blocks << "\ncodes: " << o.codes << "\nti_encoder: " << o.ti_encoder
+      << "\nblocks: " << o.blocks << "\ncodes: " << o.codes << "\nti_encoder: "
+      << (o.stage != 2           ? "none"
+          : o.ti_encoder.empty() ? "frozen"
+                                 : o.ti_encoder)
       << "\ndata:\n";
   for (const std::string& f : o.data) out << "  - \"" << f << "\"\n";
   if (!out) throw core::RuntimeError(path.string() + ": cannot write");
@@ -240,7 +242,7 @@ int Run(const TrainLamOptions& o) {
   if (resuming) {
     model = resumed;
   } else if (o.stage == 2) {
-    model = MakeStage2(stage1, o.ti_encoder == "frozen");
+    model = MakeStage2(stage1, o.ti_encoder != "shared");
   } else {
     LamOptions lo;
     lo.language = language;
@@ -388,9 +390,8 @@ void RegisterTrainLam(CLI::App& app) {
   sub->add_option("--target", o->target, "features (the paper) or pixels (the ablation)")
       ->capture_default_str();
   sub->add_option("--ti-encoder", o->ti_encoder,
-                  "stage 2: shared (one encoder retrained for both codebooks, the paper's code) "
-                  "or frozen (the TI tokens stay the stage-1 model's)")
-      ->capture_default_str();
+                  "stage 2: frozen (default: the TI tokens stay the stage-1 model's) or shared "
+                  "(one encoder retrained for both codebooks, as the paper's code)");
   sub->add_option("--data", o->data, "HDF5 datasets (frames and instructions)")->required();
   sub->add_option("--out", o->out, "output folder")->required();
   sub->add_option("--init", o->init, "stage 2: the stage-1 output folder");

@@ -99,6 +99,7 @@ TEST_F(LamToolsTest, TrainsBothStagesLabelsTheDatasetsAndInspects) {
 
   ASSERT_EQ(Run(Train("2", "s2", {"--init", dir_ + "/s1"})), 0) << Slurp(last_log_);
   EXPECT_NE(Slurp(last_log_).find("| TC (stage 2) | arm7 | R^2 |"), std::string::npos);
+  EXPECT_NE(Slurp(last_log_).find("frozen stage-1 encoder"), std::string::npos);  // the default
 
   // Labels: every step gets 4 codes from the stage-2 codebook, history is the codes k earlier.
   const learning::Demo before = learning::DatasetReader::Open(File("hand")).Read(1);
@@ -143,8 +144,10 @@ TEST_F(LamToolsTest, GenieAndPixelTargetVariantsTrain) {
   EXPECT_NE(Slurp(last_log_).find("| genie (all change) | arm7 |"), std::string::npos);
   ASSERT_EQ(Run(Train("1", "pixels", {"--target", "pixels"})), 0) << Slurp(last_log_);
   EXPECT_NE(Slurp(last_log_).find("| TI (stage 1) | arm7 |"), std::string::npos);
-  // Stage 2 keeps stage 1's pixel target.
-  ASSERT_EQ(Run(Train("2", "pixels2", {"--init", dir_ + "/pixels"})), 0) << Slurp(last_log_);
+  // Stage 2 keeps stage 1's pixel target; here with one encoder for both codebooks.
+  ASSERT_EQ(Run(Train("2", "pixels2", {"--init", dir_ + "/pixels", "--ti-encoder", "shared"})), 0)
+      << Slurp(last_log_);
+  EXPECT_EQ(Slurp(last_log_).find("frozen stage-1 encoder"), std::string::npos);
 }
 
 TEST_F(LamToolsTest, ProbeComparesFoldersOnTheSameData) {
