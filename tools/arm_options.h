@@ -25,8 +25,9 @@ inline void AddArmTaskOptions(CLI::App* sub, ArmTaskOptions* o) {
 
 // Task-irrelevant motion in the frames only: a wandering camera and wandering spheres.
 struct FrameMotionOptions {
-  double camera_motion = 0;  // CameraMotion amplitude
-  int distractors = 0;       // Distractors count
+  double camera_motion = 0;    // CameraMotion amplitude
+  int distractors = 0;         // Distractors count
+  double distractor_size = 1;  // Distractors scale
 };
 
 inline void AddFrameMotionOptions(CLI::App* sub, FrameMotionOptions* o) {
@@ -38,6 +39,10 @@ inline void AddFrameMotionOptions(CLI::App* sub, FrameMotionOptions* o) {
                   "spheres that wander over the table in the frames only (task-irrelevant motion)")
       ->capture_default_str()
       ->check(CLI::Range(0, sim::arm::Distractors::kMaxCount));
+  sub->add_option("--distractor-size", o->distractor_size,
+                  "scales the spheres' radius (4-6 cm) and sway (5-15 cm at 0.1-0.4 Hz)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.25, sim::arm::Distractors::kMaxScale));
 }
 
 inline void CheckImageSize(int size, const char* verb) {

@@ -91,7 +91,8 @@ int RunWorker(const DatagenArmOptions& o, int k) {
     if (r.success) {
       // The camera's path has its own draws, apart from the expert's.
       const arm::CameraMotion camera(o.motion.camera_motion, expert.seed ^ 0x5bd1e995u);
-      const arm::Distractors distractors(o.motion.distractors, expert.seed ^ 0x27d4eb2fu);
+      const arm::Distractors distractors(o.motion.distractors, expert.seed ^ 0x27d4eb2fu,
+                                         o.motion.distractor_size);
       demo = arm::ReplayAndRecord(scene.get(), j.init, arm::DropNoOps(r.actions), renderer.get(),
                                   camera, distractors);
     }

@@ -11,10 +11,14 @@ namespace anyact::sim::arm {
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
-Distractors::Distractors(int count, uint64_t seed) {
+Distractors::Distractors(int count, uint64_t seed, double scale) : scale_(scale) {
   if (count < 0 || count > kMaxCount) {
     throw core::ConfigError("distractors", "count", std::to_string(count),
                             "must be in [0, " + std::to_string(kMaxCount) + "]");
+  }
+  if (!(scale >= 0.25 && scale <= kMaxScale)) {
+    throw core::ConfigError("distractors", "scale", std::to_string(scale),
+                            "must be in [0.25, " + std::to_string(kMaxScale) + "]");
   }
   uint64_t rng = seed;
   for (int i = 0; i < count; ++i) {
@@ -22,12 +26,12 @@ Distractors::Distractors(int count, uint64_t seed) {
     for (int a = 0; a < 2; ++a) {
       const double reach = a == 0 ? kReachX : kReachY;
       // 5-15 cm of sway at 0.1-0.4 Hz: up to about 0.4 m/s, as fast as the arms move.
-      p.amplitude[a] = core::Uniform(&rng, 0.05, 0.15);
+      p.amplitude[a] = scale * core::Uniform(&rng, 0.05, 0.15);
       p.centre[a] = core::Uniform(&rng, -reach + p.amplitude[a], reach - p.amplitude[a]);
       p.frequency[a] = core::Uniform(&rng, 0.1, 0.4);
       p.phase[a] = core::Uniform(&rng, 0, kTwoPi);
     }
-    p.radius = core::Uniform(&rng, 0.04, 0.06);
+    p.radius = scale * core::Uniform(&rng, 0.04, 0.06);
     // A saturated colour: one channel high, one low, one anywhere.
     const int hi = static_cast<int>(core::SplitMix(&rng) % 3);
     const int lo = (hi + 1 + static_cast<int>(core::SplitMix(&rng) % 2)) % 3;

@@ -25,12 +25,17 @@ class Distractors {
   static constexpr int kMaxCount = 4;
   // Where the paths may go: the work area every arm camera looks at, metres from the table centre.
   static constexpr double kReachX = 0.35, kReachY = 0.4;
+  // The largest size factor: spheres of up to 12 cm on up to 30 cm of sway still stay in reach.
+  static constexpr double kMaxScale = 2.0;
 
   Distractors() = default;  // none
-  // Throws core::ConfigError unless 0 <= count <= kMaxCount.
-  Distractors(int count, uint64_t seed);
+  // Throws core::ConfigError unless 0 <= count <= kMaxCount and 0.25 <= scale <= kMaxScale.
+  // scale multiplies each sphere's radius and sway (so its speed too); the draws do not depend
+  // on it, so a scale of 1 gives the paths of earlier datasets.
+  Distractors(int count, uint64_t seed, double scale = 1.0);
   std::vector<VisualSphere> At(double seconds) const;
   int count() const { return static_cast<int>(paths_.size()); }
+  double scale() const { return scale_; }
 
  private:
   struct Path {
@@ -39,6 +44,7 @@ class Distractors {
     std::array<float, 4> rgba;
   };
   std::vector<Path> paths_;
+  double scale_ = 1.0;
 };
 
 }  // namespace anyact::sim::arm

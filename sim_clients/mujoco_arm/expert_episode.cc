@@ -70,7 +70,8 @@ learning::Demo ReplayAndRecord(ArmScene* scene, int index, const std::vector<Act
                   {"actions_used", design.actions_recorded ? "true" : "false"},
                   {"pretraining", design.pretraining ? "true" : "false"},
                   {"camera_motion", std::to_string(camera.amplitude())},
-                  {"distractors", std::to_string(distractors.count())}};
+                  {"distractors", std::to_string(distractors.count())},
+                  {"distractor_size", std::to_string(distractors.scale())}};
   std::vector<uint8_t> rgb;
   for (const Action& a : actions) {
     if (renderer) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -176,6 +177,25 @@ TEST(DistractorsTest, BoundedMovingAndFixedBySeed) {
   EXPECT_NE(a.At(1.0)[0].pos, c.At(1.0)[0].pos);
   EXPECT_THROW(Distractors(Distractors::kMaxCount + 1, 1), core::ConfigError);
   EXPECT_THROW(Distractors(-1, 1), core::ConfigError);
+  // The size factor scales radius and sway (the same phases and frequencies), and stays in reach.
+  const Distractors big(3, 5, Distractors::kMaxScale);
+  std::vector<std::array<double, 4>> span(3, {1e9, -1e9, 1e9, -1e9});  // min/max x, big then a
+  for (double t = 0; t < 20; t += 0.05) {
+    const auto plain = a.At(t), scaled = big.At(t);
+    for (size_t i = 0; i < plain.size(); ++i) {
+      EXPECT_DOUBLE_EQ(scaled[i].radius, Distractors::kMaxScale * plain[i].radius);
+      EXPECT_LE(std::abs(scaled[i].pos[0]), Distractors::kReachX + 1e-12);
+      EXPECT_LE(std::abs(scaled[i].pos[1]), Distractors::kReachY + 1e-12);
+      span[i] = {std::min(span[i][0], scaled[i].pos[0]), std::max(span[i][1], scaled[i].pos[0]),
+                 std::min(span[i][2], plain[i].pos[0]), std::max(span[i][3], plain[i].pos[0])};
+    }
+  }
+  for (const auto& s : span) {
+    EXPECT_NEAR(s[1] - s[0], Distractors::kMaxScale * (s[3] - s[2]), 1e-9);
+  }
+  EXPECT_EQ(big.scale(), Distractors::kMaxScale);
+  EXPECT_THROW(Distractors(1, 1, 0.1), core::ConfigError);
+  EXPECT_THROW(Distractors(1, 1, Distractors::kMaxScale + 0.1), core::ConfigError);
 }
 
 }  // namespace
