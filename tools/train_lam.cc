@@ -161,6 +161,22 @@ void WriteConfig(const TrainLamOptions& o, const fs::path& path) {
   if (!out) throw core::RuntimeError(path.string() + ": cannot write");
 }
 
+// Every pair's stage-1 code ids from a frozen_ti_encoder model's frozen copy, in pair order.
+torch::Tensor FrozenStageOneIds(LatentActionModel& model, const PairDataset& data,
+                                const WordTokenizer* words, int64_t max_words) {
+  constexpr int64_t kBatch = 256;
+  core::Progress progress("frozen stage-1 tokens", data.num_pairs());
+  std::vector<torch::Tensor> parts;
+  for (int64_t first = 0; first < data.num_pairs(); first += kBatch) {
+    std::vector<int64_t> ids;
+    for (int64_t i = first; i < std::min(first + kBatch, data.num_pairs()); ++i) ids.push_back(i);
+    const PairDataset::Batch b = data.Gather(ids, words, max_words);
+    parts.push_back(model->StageOneIds(b.o_t, b.o_tk, b.words));
+    progress.Update(first + static_cast<int64_t>(ids.size()));
+  }
+  return torch::cat(parts);
+}
+
 int Run(const TrainLamOptions& o) {
   Validate(o);
   UseThreadsFor(ComputePhase::kConvolution, o.threads);
@@ -287,6 +303,10 @@ int Run(const TrainLamOptions& o) {
                 backbone->name(), backbone->num_patches(), backbone->feature_dim());
 
   UseThreadsFor(ComputePhase::kTransformer, o.threads);
+  // A frozen stage-1 encoder's tokens never change: made once per pair here, not at every step
+  // (its VQ terms are then not computed: the vq_ti column reads 0).
+  const torch::Tensor ti_ids =
+      mo.frozen_ti_encoder ? FrozenStageOneIds(model, data, words, mo.max_words) : torch::Tensor();
   // Training, with a CSV row per log window and a checkpoint every checkpoint_every steps.
   std::ofstream csv(out / "losses.csv", resuming ? std::ios::app : std::ios::trunc);
   if (!resuming) {
@@ -318,7 +338,8 @@ int Run(const TrainLamOptions& o) {
       const PairDataset::Batch b = data.Sample(o.batch, words, mo.max_words);
       opt.zero_grad();
       const LamOutput res = model->forward(
-          b.o_t, b.o_tk, b.words, pixels ? data.PixelTargets(b.pair_ids, grid) : torch::Tensor());
+          b.o_t, b.o_tk, b.words, pixels ? data.PixelTargets(b.pair_ids, grid) : torch::Tensor(),
+          ti_ids.defined() ? ti_ids.index_select(0, torch::tensor(b.pair_ids)) : torch::Tensor());
       res.loss.backward();
       torch::nn::utils::clip_grad_norm_(model->TrainableParameters(), o.clip);
       opt.step();

@@ -85,7 +85,8 @@ void LamOptions::Validate() const {
   VectorQuantizerOptions{num_codes, code_dim, commitment, dead_after_batches}.Validate();
 }
 
-LatentActionModelImpl::LatentActionModelImpl(const LamOptions& options) : options_(options) {
+LatentActionModelImpl::LatentActionModelImpl(const LamOptions& options, bool tokens_only)
+    : options_(options) {
   options_.Validate();
   const LamOptions& o = options_;
   const int64_t e = o.model_dim, n = o.num_queries;
@@ -101,12 +102,18 @@ LatentActionModelImpl::LatentActionModelImpl(const LamOptions& options) : option
   if (o.frozen_ti_encoder) {
     LamOptions s1 = o;
     s1.stage = 1, s1.frozen_ti_encoder = false;
-    stage1_ = register_module("stage1", std::make_shared<LatentActionModelImpl>(s1));
+    stage1_ = register_module("stage1", std::make_shared<LatentActionModelImpl>(s1, true));
   } else {
     pre_ti_ = register_module("pre_ti", torch::nn::Linear(e, o.code_dim));
     vq_ti_ = register_module("vq_ti", VectorQuantizer(vq));
   }
-  post_ti_ = register_module("post_ti", torch::nn::Linear(o.code_dim, e));
+  // A tokens-only copy builds its decoder parts too, so that a seed draws what a full model
+  // draws after it, but does not register (keep) them.
+  auto part = [&](const std::string& name, auto module) {
+    if (!tokens_only) register_module(name, module);
+    return module;
+  };
+  post_ti_ = part("post_ti", torch::nn::Linear(o.code_dim, e));
   if (o.stage == 2) {
     queries_tc_ = register_parameter("queries_tc", SmallRandom({n, e}));
     pre_tc_ = register_module("pre_tc", torch::nn::Linear(e, o.code_dim));
@@ -117,15 +124,22 @@ LatentActionModelImpl::LatentActionModelImpl(const LamOptions& options) : option
     text_ =
         register_module("text", TextEncoder(o.vocab_size, o.max_words, o.text_layers, Blocks(o)));
     enc_text_ = register_module("enc_text", torch::nn::Linear(e, e));
-    dec_text_ = register_module("dec_text", torch::nn::Linear(e, e));
+    dec_text_ = part("dec_text", torch::nn::Linear(e, e));
   }
-  dec_in_ = register_module("dec_in", torch::nn::Linear(o.feature_dim, e));
-  dec_pos_ = register_parameter("dec_pos", SmallRandom({o.num_patches, e}));
-  dec_action_pos_ = register_parameter("dec_action_pos", SmallRandom({2 * n, e}));
-  dec_layers_ = register_module("dec_layers", torch::nn::ModuleList());
+  dec_in_ = part("dec_in", torch::nn::Linear(o.feature_dim, e));
+  dec_pos_ = SmallRandom({o.num_patches, e});
+  dec_action_pos_ = SmallRandom({2 * n, e});
+  dec_layers_ = part("dec_layers", torch::nn::ModuleList());
   for (int64_t i = 0; i < o.decoder_blocks; ++i) dec_layers_->push_back(MakeLayer(Blocks(o)));
-  dec_norm_ = register_module("dec_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({e})));
-  dec_out_ = register_module("dec_out", torch::nn::Linear(e, o.OutputDim()));
+  dec_norm_ = part("dec_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({e})));
+  dec_out_ = part("dec_out", torch::nn::Linear(e, o.OutputDim()));
+  if (tokens_only) {
+    post_ti_ = nullptr, dec_text_ = nullptr, dec_in_ = nullptr, dec_norm_ = nullptr;
+    dec_layers_ = nullptr, dec_out_ = nullptr, dec_pos_ = dec_action_pos_ = torch::Tensor();
+    return;
+  }
+  dec_pos_ = register_parameter("dec_pos", dec_pos_);
+  dec_action_pos_ = register_parameter("dec_action_pos", dec_action_pos_);
   if (o.residual && o.target_dim == 0) {
     torch::NoGradGuard no_grad;
     dec_out_->weight.zero_();  // starts as "no change": the copy baseline, not noise
@@ -164,6 +178,14 @@ VqOutput LatentActionModelImpl::Stage1Tokens(const torch::Tensor& o_t, const tor
   return vq_ti_->forward(pre_ti_(Encode(o_t, o_tk, queries_ti_, text, text_mask)));
 }
 
+torch::Tensor LatentActionModelImpl::StageOneIds(const torch::Tensor& o_t,
+                                                 const torch::Tensor& o_tk,
+                                                 const torch::Tensor& words) {
+  TORCH_CHECK(stage1_, "latent action model: only a frozen-TI-encoder stage 2 has stage-1 ids");
+  torch::NoGradGuard frozen;
+  return stage1_->Stage1Tokens(o_t, o_tk, words).indices;
+}
+
 torch::Tensor LatentActionModelImpl::Decode(const torch::Tensor& o_t, const torch::Tensor& actions,
                                             const torch::Tensor& text,
                                             const torch::Tensor& text_mask) {
@@ -180,13 +202,17 @@ torch::Tensor LatentActionModelImpl::Decode(const torch::Tensor& o_t, const torc
 }
 
 LamOutput LatentActionModelImpl::forward(const torch::Tensor& o_t, const torch::Tensor& o_tk,
-                                         const torch::Tensor& words, const torch::Tensor& target) {
+                                         const torch::Tensor& words, const torch::Tensor& target,
+                                         const torch::Tensor& ti_ids) {
   const LamOptions& o = options_;
+  TORCH_CHECK(dec_out_, "latent action model: a tokens-only stage-1 copy has no forward");
+  TORCH_CHECK(!ti_ids.defined() || stage1_, "latent action model: TI ids are given only to a ",
+              "stage 2 with a frozen stage-1 encoder");
   TORCH_CHECK(o_t.dim() == 3 && o_t.size(1) == o.num_patches && o_t.size(2) == o.feature_dim &&
                   o_t.sizes() == o_tk.sizes(),
               "latent action model: features ", o_t.sizes(), " and ", o_tk.sizes(), " are not B x ",
               o.num_patches, " x ", o.feature_dim);
-  if (o.ReadsWords()) {
+  if (o.UsesLanguage() || (stage1_ && !ti_ids.defined())) {
     TORCH_CHECK(words.defined() && words.dim() == 2 && words.size(0) == o_t.size(0),
                 "latent action model: a language-conditioned stage 1 needs B x L word ids");
   }
@@ -198,7 +224,12 @@ LamOutput LatentActionModelImpl::forward(const torch::Tensor& o_t, const torch::
   LamOutput out;
   torch::Tensor a_tc;
   if (stage1_) {
-    {
+    if (ti_ids.defined()) {
+      TORCH_CHECK(
+          ti_ids.dim() == 2 && ti_ids.size(0) == o_t.size(0) && ti_ids.size(1) == o.num_queries,
+          "latent action model: TI ids ", ti_ids.sizes(), " are not B x N");
+      out.ti = stage1_->vq_ti_->Lookup(ti_ids);
+    } else {
       torch::NoGradGuard frozen;
       out.ti = stage1_->Stage1Tokens(o_t, o_tk, words);
     }

@@ -81,12 +81,21 @@ struct LamOutput {
 
 class LatentActionModelImpl : public torch::nn::Module {
  public:
-  explicit LatentActionModelImpl(const LamOptions& options);
+  // tokens_only: the encoder, text encoder and TI quantiser alone, no decoder (the frozen
+  // stage-1 copy inside a frozen_ti_encoder stage 2, which only makes TI tokens).
+  explicit LatentActionModelImpl(const LamOptions& options, bool tokens_only = false);
 
   // o_t, o_tk: B x P x D; words: B x L ids (required when ReadsWords, ignored otherwise);
-  // target: B x P x target_dim for a pixel-target model (without one only the tokens are made).
+  // target: B x P x target_dim for a pixel-target model (without one only the tokens are made);
+  // ti_ids: B x N, a frozen_ti_encoder model's stage-1 code ids computed before (StageOneIds),
+  // so the frozen encoder is not run again; words are then not needed.
   LamOutput forward(const torch::Tensor& o_t, const torch::Tensor& o_tk,
-                    const torch::Tensor& words = {}, const torch::Tensor& target = {});
+                    const torch::Tensor& words = {}, const torch::Tensor& target = {},
+                    const torch::Tensor& ti_ids = {});
+  // B x N stage-1 code ids of a frozen_ti_encoder model's frozen copy, without gradient: they
+  // never change, so a trainer computes them once per pair and passes them to forward.
+  torch::Tensor StageOneIds(const torch::Tensor& o_t, const torch::Tensor& o_tk,
+                            const torch::Tensor& words);
 
   // Copies every parameter and buffer of src whose name and shape match (stage 1 -> stage 2).
   void CopyMatchingFrom(const LatentActionModelImpl& src);

@@ -73,6 +73,20 @@ VqOutput VectorQuantizerImpl::forward(const torch::Tensor& z) {
   return out;
 }
 
+VqOutput VectorQuantizerImpl::Lookup(const torch::Tensor& indices) const {
+  TORCH_CHECK(indices.scalar_type() == torch::kInt64, "vector quantizer: ids must be int64");
+  TORCH_CHECK(indices.numel() == 0 || (indices.min().item<int64_t>() >= 0 &&
+                                       indices.max().item<int64_t>() < options_.num_codes),
+              "vector quantizer: ids outside 0..", options_.num_codes - 1);
+  auto shape = indices.sizes().vec();
+  shape.push_back(options_.code_dim);
+  VqOutput out;
+  out.indices = indices;
+  out.quantized = codebook_.detach().index_select(0, indices.flatten()).view(shape);
+  out.codebook_loss = out.commitment_loss = out.loss = torch::zeros({}, codebook_.options());
+  return out;
+}
+
 int64_t VectorQuantizerImpl::RestartDeadCodes(const torch::Tensor& z_flat) {
   if (frozen_ || options_.dead_after_batches == 0 || z_flat.size(0) == 0) return 0;
   torch::NoGradGuard no_grad;

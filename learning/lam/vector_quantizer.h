@@ -45,6 +45,11 @@ class VectorQuantizerImpl : public torch::nn::Module {
   // codebook when init_from_data.
   VqOutput forward(const torch::Tensor& z);
 
+  // The codes of known ids (any shape, values in 0..K-1): what forward yields as `quantized` for
+  // inputs that quantise to them. No losses (zeros) and no bookkeeping; for a frozen codebook
+  // whose ids were computed once (a stage-2 model's cached stage-1 tokens).
+  VqOutput Lookup(const torch::Tensor& indices) const;
+
   // Replaces the codes whose idle count reached dead_after_batches with rows of z (N x D) drawn
   // by torch's generator; returns how many were replaced. Used codes are untouched.
   int64_t RestartDeadCodes(const torch::Tensor& z_flat);

@@ -132,16 +132,35 @@ TEST(LatentActionModelTest, FrozenStageOneEncoderKeepsTheStageOneTokens) {
     out.loss.backward();
     opt.step();
   }
-  // Every stage-1 parameter is trainable in s1 and none is in s2's frozen copy.
+  // The frozen copy holds stage 1's encoder side only (no decoder), still equal to stage 1's.
   const int64_t frozen = CountParameters(*s2) - CountParameters(*s2, true);
   const LamOptions o = Tiny(2);
-  EXPECT_EQ(frozen, CountParameters(*s1) + o.model_dim * o.code_dim + o.model_dim);  // + post_ti
+  const auto s1_params = s1->named_parameters();
+  int64_t copied = 0;
+  for (const auto& p : s2->named_parameters()) {
+    if (!p.key().starts_with("stage1.")) continue;
+    const std::string name = p.key().substr(std::string("stage1.").size());
+    EXPECT_FALSE(name.starts_with("dec") || name.starts_with("post")) << name;
+    ASSERT_NE(s1_params.find(name), nullptr) << name;
+    EXPECT_TRUE(torch::equal(*s1_params.find(name), p.value())) << name;
+    copied += p.value().numel();
+  }
+  EXPECT_LT(copied, CountParameters(*s1));
+  EXPECT_EQ(frozen, copied + o.model_dim * o.code_dim + o.model_dim);  // + post_ti
   s1->eval();
   s2->eval();
   const LamOutput a = s1->forward(o_t, o_tk, words), b = s2->forward(o_t, o_tk, words);
   EXPECT_TRUE(torch::equal(a.ti.indices, b.ti.indices));
   EXPECT_TRUE(torch::equal(a.ti.quantized, b.ti.quantized));
   ASSERT_TRUE(b.tc.has_value());
+  // Stage-1 ids computed once stand in for the frozen encoder: the same tokens and prediction.
+  const torch::Tensor ids = s2->StageOneIds(o_t, o_tk, words);
+  EXPECT_TRUE(torch::equal(ids, a.ti.indices));
+  const LamOutput c = s2->forward(o_t, o_tk, {}, {}, ids);
+  EXPECT_TRUE(torch::equal(c.tc->indices, b.tc->indices));
+  EXPECT_TRUE(torch::allclose(c.prediction, b.prediction, 1e-5, 1e-6));
+  EXPECT_THROW(s1->forward(o_t, o_tk, words, {}, ids), c10::Error);
+  EXPECT_THROW(s2->forward(o_t, o_tk, {}, {}, ids.slice(1, 0, 2)), c10::Error);
   // Other words change the TI tokens' input but never the task-centric path.
   auto other = words.clone();
   other.select(1, 0).fill_(9);

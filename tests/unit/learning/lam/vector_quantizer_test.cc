@@ -38,6 +38,21 @@ TEST(VectorQuantizerTest, PicksTheNearestCode) {
   EXPECT_TRUE(torch::allclose(out.quantized[1][0], torch::tensor({0.f, 1.f})));
 }
 
+TEST(VectorQuantizerTest, LookupGivesTheCodesForwardPicked) {
+  torch::manual_seed(1);
+  auto vq = MakeVq(3, 2);
+  SetCodebook(vq, torch::tensor({{0.f, 0.f}, {1.f, 0.f}, {0.f, 1.f}}));
+  const auto z = torch::tensor({{{0.9f, 0.1f}, {0.1f, 0.2f}}, {{0.2f, 0.7f}, {0.6f, 0.45f}}});
+  vq->eval();
+  const VqOutput picked = vq->forward(z), looked = vq->Lookup(picked.indices);
+  EXPECT_TRUE(torch::equal(looked.indices, picked.indices));
+  EXPECT_TRUE(torch::allclose(looked.quantized, picked.quantized));
+  EXPECT_EQ(looked.quantized.sizes(), z.sizes());
+  EXPECT_EQ(looked.loss.item<float>(), 0.f);
+  EXPECT_THROW(vq->Lookup(torch::tensor({3}, torch::kInt64)), c10::Error);
+  EXPECT_THROW(vq->Lookup(torch::tensor({-1}, torch::kInt64)), c10::Error);
+}
+
 TEST(VectorQuantizerTest, StraightThroughGradientReachesTheEncoderUnchanged) {
   torch::manual_seed(2);
   auto vq = MakeVq(4, 3);
