@@ -4,10 +4,12 @@
 // (task-centric, task-irrelevant, Genie-style, pixel targets) on the same data.
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 
 #include "core/error.h"
+#include "core/random.h"
 #include "learning/lam/lam_folder.h"
 #include "tools/verbs.h"
 
@@ -21,10 +23,23 @@ struct LamProbeOptions {
   int stride = 1, threads = 2;
 };
 
+// What the reference probes read: each episode's pair interval and backbone features. Folders
+// with another window or backbone get references of their own.
+uint64_t PairsKey(const PairDataset& data) {
+  uint64_t h = core::kFnvOffset;
+  for (const LamEpisode& e : data.episodes()) {
+    const torch::Tensor f = e.features.contiguous();
+    h = core::Fnv(&e.k, sizeof(e.k), h);
+    h = core::Fnv(f.data_ptr(), static_cast<size_t>(f.numel() * f.element_size()), h);
+  }
+  return h;
+}
+
 int Run(const LamProbeOptions& o) {
   if (o.stride < 1)
     throw core::ConfigError("lam probe", "--stride", std::to_string(o.stride), "must be >= 1");
   std::vector<std::pair<std::string, ProbeRow>> summary;
+  std::vector<uint64_t> keys;  // of the pairs whose references are in the summary
   for (size_t i = 0; i < o.lams.size(); ++i) {
     const std::string& dir = o.lams[i];
     LamFolder lam = LoadLamFolder(dir);
@@ -34,16 +49,25 @@ int Run(const LamProbeOptions& o) {
                 lam.model->options().target_dim > 0 ? ", pixel targets" : "", labelled.labels.recon,
                 labelled.labels.copy);
     std::printf("%s", ErrorTable(labelled.labels).c_str());
-    // The references depend on the pairs only: once, with the first model (same frame window).
+    // The references depend on the pairs and their features only: once per distinct set.
+    const uint64_t key = PairsKey(labelled.data);
+    const bool new_pairs = std::find(keys.begin(), keys.end(), key) == keys.end();
+    if (new_pairs) keys.push_back(key);
     const std::vector<ProbeRow> rows =
-        ProbeRows(labelled.data, labelled.labels, lam.model->options(), i == 0);
+        ProbeRows(labelled.data, labelled.labels, lam.model->options(), new_pairs);
     std::printf("%s", ProbeTable(rows).c_str());
-    for (const ProbeRow& row : rows)
-      summary.emplace_back(row.tokens.ends_with("(reference)") ? "-" : dir, row);
+    for (const ProbeRow& row : rows) {
+      const bool reference = row.tokens.ends_with("(reference)");
+      summary.emplace_back(reference ? "- (pairs of " + dir + ")" : dir, row);
+    }
+  }
+  if (keys.size() == 1) {
+    for (auto& [model, row] : summary)
+      if (model.starts_with("-")) model = "-";  // one set of pairs: no need to say whose
   }
   // References last, below every model's tokens.
   std::stable_partition(summary.begin(), summary.end(),
-                        [](const auto& mr) { return mr.first != "-"; });
+                        [](const auto& mr) { return !mr.first.starts_with("-"); });
   std::printf("\n## All models, held-out score per embodiment\n%s", ProbeSummary(summary).c_str());
   return 0;
 }
