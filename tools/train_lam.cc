@@ -164,15 +164,12 @@ void WriteConfig(const TrainLamOptions& o, const fs::path& path) {
 // Every pair's stage-1 code ids from a frozen_ti_encoder model's frozen copy, in pair order.
 torch::Tensor FrozenStageOneIds(LatentActionModel& model, const PairDataset& data,
                                 const WordTokenizer* words, int64_t max_words) {
-  constexpr int64_t kBatch = 256;
   core::Progress progress("frozen stage-1 tokens", data.num_pairs());
   std::vector<torch::Tensor> parts;
-  for (int64_t first = 0; first < data.num_pairs(); first += kBatch) {
-    std::vector<int64_t> ids;
-    for (int64_t i = first; i < std::min(first + kBatch, data.num_pairs()); ++i) ids.push_back(i);
+  for (const std::vector<int64_t>& ids : data.InOrder(256)) {
     const PairDataset::Batch b = data.Gather(ids, words, max_words);
     parts.push_back(model->StageOneIds(b.o_t, b.o_tk, b.words));
-    progress.Update(first + static_cast<int64_t>(ids.size()));
+    progress.Update(ids.back() + 1);
   }
   return torch::cat(parts);
 }

@@ -1,5 +1,7 @@
 #include "learning/lam/pair_dataset.h"
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "learning/datasets/hdf5_dataset.h"
 
@@ -92,6 +94,15 @@ PairDataset::Batch PairDataset::Sample(int64_t batch, const WordTokenizer* token
   const torch::Tensor ids = torch::randint(num_pairs(), {batch}, torch::kInt64);
   const std::vector<int64_t> v(ids.data_ptr<int64_t>(), ids.data_ptr<int64_t>() + batch);
   return Gather(v, tokenizer, max_words);
+}
+
+std::vector<std::vector<int64_t>> PairDataset::InOrder(int64_t batch) const {
+  std::vector<std::vector<int64_t>> chunks;
+  for (int64_t s = 0; s < num_pairs(); s += batch) {
+    chunks.emplace_back();
+    for (int64_t i = s; i < std::min(num_pairs(), s + batch); ++i) chunks.back().push_back(i);
+  }
+  return chunks;
 }
 
 PairDataset::Batch PairDataset::Gather(const std::vector<int64_t>& pair_ids,

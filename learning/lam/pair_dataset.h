@@ -62,6 +62,8 @@ class PairDataset {
   };
   // A batch of pairs drawn uniformly with torch's generator.
   Batch Sample(int64_t batch, const WordTokenizer* tokenizer, int64_t max_words) const;
+  // Every pair id in order, in chunks of at most `batch` (evaluation and labelling passes).
+  std::vector<std::vector<int64_t>> InOrder(int64_t batch) const;
   // The given pairs, in order (evaluation and labelling).
   Batch Gather(const std::vector<int64_t>& pair_ids, const WordTokenizer* tokenizer,
                int64_t max_words) const;

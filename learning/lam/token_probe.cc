@@ -30,9 +30,7 @@ PairLabels LabelPairs(LatentActionModel& model, const PairDataset& data,
   std::vector<torch::Tensor> ti, tc;
   PairLabels labels;
   const auto grid = static_cast<int64_t>(std::lround(std::sqrt(model->options().num_patches)));
-  for (int64_t s = 0; s < data.num_pairs(); s += batch) {
-    std::vector<int64_t> ids;
-    for (int64_t i = s; i < std::min(data.num_pairs(), s + batch); ++i) ids.push_back(i);
+  for (const std::vector<int64_t>& ids : data.InOrder(batch)) {
     const PairDataset::Batch b = data.Gather(ids, tokenizer, model->options().max_words);
     // A pixel-target model is scored on pixels when the frames were kept.
     torch::Tensor target;

@@ -71,6 +71,14 @@ TEST(PairDatasetTest, IntervalsPerEmbodimentAndGatheredFeatures) {
   EXPECT_EQ(b.words[0][0].item<int64_t>(), WordTokenizer::kBegin);
   EXPECT_NE(b.words[0][1].item<int64_t>(), b.words[2][1].item<int64_t>());  // arm7 vs planar
   EXPECT_FALSE(data.Gather({1}, nullptr, 6).words.defined());
+  // Every pair once, in order, in chunks of at most 25: 25 + 25 + 11.
+  const auto chunks = data.InOrder(25);
+  ASSERT_EQ(chunks.size(), 3u);
+  EXPECT_EQ(chunks[2].size(), 11u);
+  int64_t next = 0;
+  for (const auto& c : chunks)
+    for (int64_t id : c) EXPECT_EQ(id, next++);
+  EXPECT_EQ(next, data.num_pairs());
   std::filesystem::remove(path);
 }
 
