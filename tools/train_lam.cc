@@ -37,6 +37,7 @@ struct TrainLamOptions {
   std::string variant = "univla";   // univla (language in stage 1) or genie (no language, 1 stage)
   std::string target = "features";  // what the decoder predicts: features (the paper) or pixels
   std::string ti_encoder;  // stage 2: frozen (empty, the default) or shared (the paper's code)
+  std::string tc_init = "stage1";  // stage 2: the TC encoder and decoder from stage1 or fresh
   std::vector<std::string> data;
   std::string out, init, backbone;
   int64_t steps = 2000, batch = 32, warmup = 100;
@@ -64,6 +65,11 @@ void Validate(const TrainLamOptions& o) {
     throw core::ConfigError(src, "--ti-encoder", o.ti_encoder, "must be frozen or shared");
   if (!o.ti_encoder.empty() && o.stage != 2)
     throw core::ConfigError(src, "--ti-encoder", o.ti_encoder, "is a stage-2 choice");
+  if (o.tc_init != "stage1" && o.tc_init != "fresh")
+    throw core::ConfigError(src, "--tc-init", o.tc_init, "must be stage1 or fresh");
+  if (o.tc_init == "fresh" && (o.stage != 2 || o.ti_encoder == "shared"))
+    throw core::ConfigError(src, "--tc-init", o.tc_init,
+                            "is a stage-2 choice with --ti-encoder frozen");
   if (o.variant == "genie" && o.stage == 2)
     throw core::ConfigError(src, "--variant", o.variant, "the Genie-style model has one stage");
   if (o.stage == 2 && !o.backbone.empty())
@@ -156,7 +162,7 @@ void WriteConfig(const TrainLamOptions& o, const fs::path& path) {
       << (o.stage != 2           ? "none"
           : o.ti_encoder.empty() ? "frozen"
                                  : o.ti_encoder)
-      << "\ndata:\n";
+      << "\ntc_init: " << (o.stage == 2 ? o.tc_init : "none") << "\ndata:\n";
   for (const std::string& f : o.data) out << "  - \"" << f << "\"\n";
   if (!out) throw core::RuntimeError(path.string() + ": cannot write");
 }
@@ -255,7 +261,7 @@ int Run(const TrainLamOptions& o) {
   if (resuming) {
     model = resumed;
   } else if (o.stage == 2) {
-    model = MakeStage2(stage1, o.ti_encoder != "shared");
+    model = MakeStage2(stage1, o.ti_encoder != "shared", o.tc_init == "fresh");
   } else {
     LamOptions lo;
     lo.language = language;
@@ -410,6 +416,10 @@ void RegisterTrainLam(CLI::App& app) {
   sub->add_option("--ti-encoder", o->ti_encoder,
                   "stage 2: frozen (default: the TI tokens stay the stage-1 model's) or shared "
                   "(one encoder retrained for both codebooks, as the paper's code)");
+  sub->add_option("--tc-init", o->tc_init,
+                  "stage 2 with the frozen TI encoder: the TC encoder and decoder start from "
+                  "stage1's weights or fresh")
+      ->capture_default_str();
   sub->add_option("--data", o->data, "HDF5 datasets (frames and instructions)")->required();
   sub->add_option("--out", o->out, "output folder")->required();
   sub->add_option("--init", o->init, "stage 2: the stage-1 output folder");

@@ -13,6 +13,15 @@ torch::Tensor SmallRandom(std::vector<int64_t> shape) { return torch::randn(shap
 
 BlockOptions Blocks(const LamOptions& o) { return {o.model_dim, o.heads, o.ff_dim, o.dropout}; }
 
+// Copies every tensor of from into the tensor of to with the same name and shape.
+void CopyTensors(const torch::OrderedDict<std::string, torch::Tensor>& from,
+                 torch::OrderedDict<std::string, torch::Tensor> to) {
+  for (const auto& item : from) {
+    torch::Tensor* dst = to.find(item.key());
+    if (dst && dst->sizes() == item.value().sizes()) dst->copy_(item.value());
+  }
+}
+
 // The options as one tensor (field order is the file format).
 torch::Tensor PackOptions(const LamOptions& o) {
   return torch::tensor(std::vector<double>{static_cast<double>(o.stage),
@@ -268,15 +277,17 @@ LamOutput LatentActionModelImpl::forward(const torch::Tensor& o_t, const torch::
 
 void LatentActionModelImpl::CopyMatchingFrom(const LatentActionModelImpl& src) {
   torch::NoGradGuard no_grad;
-  auto copy = [](const auto& from, auto to) {
-    for (const auto& item : from) {
-      torch::Tensor* dst = to.find(item.key());
-      if (dst && dst->sizes() == item.value().sizes()) dst->copy_(item.value());
-    }
-  };
-  copy(src.named_parameters(), named_parameters());
-  copy(src.named_buffers(), named_buffers());
+  CopyTensors(src.named_parameters(), named_parameters());
+  CopyTensors(src.named_buffers(), named_buffers());
   if (stage1_ && src.options().stage == 1) stage1_->CopyMatchingFrom(src);
+}
+
+void LatentActionModelImpl::CopyFrozenFrom(const LatentActionModelImpl& src) {
+  TORCH_CHECK(stage1_ && src.options().stage == 1,
+              "latent action model: only a frozen-TI-encoder stage 2 copies its frozen parts");
+  torch::NoGradGuard no_grad;
+  stage1_->CopyMatchingFrom(src);
+  CopyTensors(src.post_ti_->named_parameters(), post_ti_->named_parameters());
 }
 
 void LatentActionModelImpl::FreezeStage1() {
@@ -304,12 +315,18 @@ std::vector<torch::Tensor> LatentActionModelImpl::TrainableParameters() {
   return out;
 }
 
-LatentActionModel MakeStage2(const LatentActionModel& stage1, bool frozen_ti_encoder) {
+LatentActionModel MakeStage2(const LatentActionModel& stage1, bool frozen_ti_encoder, bool fresh) {
+  if (fresh && !frozen_ti_encoder)
+    throw core::ConfigError("latent action model", "fresh", "1",
+                            "a fresh stage 2 needs the frozen TI encoder");
   LamOptions o = stage1->options();
   o.stage = 2;
   o.frozen_ti_encoder = frozen_ti_encoder;
   LatentActionModel stage2(o);
-  stage2->CopyMatchingFrom(*stage1);
+  if (fresh)
+    stage2->CopyFrozenFrom(*stage1);
+  else
+    stage2->CopyMatchingFrom(*stage1);
   stage2->FreezeStage1();
   return stage2;
 }

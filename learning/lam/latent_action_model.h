@@ -99,6 +99,8 @@ class LatentActionModelImpl : public torch::nn::Module {
 
   // Copies every parameter and buffer of src whose name and shape match (stage 1 -> stage 2).
   void CopyMatchingFrom(const LatentActionModelImpl& src);
+  // A frozen_ti_encoder stage 2: copies into its frozen parts alone (the stage-1 copy, post_ti).
+  void CopyFrozenFrom(const LatentActionModelImpl& src);
   // Stage 2: stage-1 queries, projections and codebook get no gradient and no restarts.
   void FreezeStage1();
   std::vector<torch::Tensor> TrainableParameters();
@@ -145,8 +147,11 @@ class LatentActionModelImpl : public torch::nn::Module {
 TORCH_MODULE(LatentActionModel);
 
 // A stage-2 model initialised from a trained stage-1 model, stage-1 parts frozen (with
-// frozen_ti_encoder, the stage-1 encoder and text encoder too).
-LatentActionModel MakeStage2(const LatentActionModel& stage1, bool frozen_ti_encoder = false);
+// frozen_ti_encoder, the stage-1 encoder and text encoder too). fresh (frozen_ti_encoder only):
+// the TC encoder and the decoder start from new weights instead of stage 1's; only the frozen
+// parts are copied.
+LatentActionModel MakeStage2(const LatentActionModel& stage1, bool frozen_ti_encoder = false,
+                             bool fresh = false);
 
 // Module parameters plus the options, in one file; Load throws core::RuntimeError naming path.
 void SaveLam(const LatentActionModel& model, const std::string& path);

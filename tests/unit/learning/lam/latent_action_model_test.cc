@@ -180,6 +180,41 @@ TEST(LatentActionModelTest, FrozenStageOneEncoderKeepsTheStageOneTokens) {
   EXPECT_THROW(LatentActionModel{bad}, core::ConfigError);
 }
 
+TEST(LatentActionModelTest, FreshStageTwoCopiesOnlyTheFrozenParts) {
+  torch::manual_seed(15);
+  LatentActionModel s1(Tiny(1));
+  LatentActionModel s2 = MakeStage2(s1, true, true);
+  const auto s1_params = s1->named_parameters();
+  int64_t same = 0, fresh = 0;
+  for (const auto& p : s2->named_parameters()) {
+    const bool frozen = p.key().starts_with("stage1.") || p.key().starts_with("post_ti.");
+    EXPECT_EQ(p.value().requires_grad(), !frozen) << p.key();
+    const std::string name =
+        p.key().starts_with("stage1.") ? p.key().substr(std::string("stage1.").size()) : p.key();
+    const torch::Tensor* src = s1_params.find(name);
+    if (frozen) {
+      ASSERT_NE(src, nullptr) << name;
+      EXPECT_TRUE(torch::equal(*src, p.value())) << name;
+      ++same;
+    } else if (src && name.starts_with("enc_blocks.") && name.ends_with("weight") &&
+               src->dim() == 2) {
+      // The TC encoder's matrices are new draws, not stage 1's.
+      EXPECT_FALSE(torch::equal(*src, p.value())) << name;
+      ++fresh;
+    }
+  }
+  EXPECT_GT(same, 0);
+  EXPECT_GT(fresh, 0);
+  // Its TI tokens are still the stage-1 tokens.
+  s1->eval();
+  s2->eval();
+  const auto o_t = torch::randn({3, 9, 8}), o_tk = torch::randn({3, 9, 8});
+  const auto words = Words(3);
+  EXPECT_TRUE(torch::equal(s1->forward(o_t, o_tk, words).ti.indices,
+                           s2->forward(o_t, o_tk, words).ti.indices));
+  EXPECT_THROW(MakeStage2(s1, false, true), core::ConfigError);  // fresh needs the frozen copy
+}
+
 TEST(LatentActionModelTest, LearnsAToyShift) {
   // o_t+k is o_t plus one of two offsets: the tokens must carry which one.
   torch::manual_seed(12);
