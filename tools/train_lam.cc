@@ -158,7 +158,8 @@ void WriteConfig(const TrainLamOptions& o, const fs::path& path) {
       << "\nwindow_s: " << o.window_s << "\nnav_rate_hz: " << o.nav_rate_hz
       << "\nstride: " << o.stride << "\nsteps: " << o.steps << "\nbatch: " << o.batch
       << "\nlr: " << o.lr << "\nseed: " << o.seed << "\nmodel_dim: " << o.model_dim
-      << "\nblocks: " << o.blocks << "\ncodes: " << o.codes << "\nti_encoder: "
+      << "\nblocks: " << o.blocks << "\nqueries: " << o.queries << "\ncodes: " << o.codes
+      << "\nti_encoder: "
       << (o.stage != 2           ? "none"
           : o.ti_encoder.empty() ? "frozen"
                                  : o.ti_encoder)
@@ -439,6 +440,7 @@ void RegisterTrainLam(CLI::App& app) {
   sub->add_option("--model-dim", o->model_dim, "transformer width")->capture_default_str();
   sub->add_option("--blocks", o->blocks, "encoder and decoder blocks")->capture_default_str();
   sub->add_option("--heads", o->heads, "attention heads")->capture_default_str();
+  sub->add_option("--queries", o->queries, "action tokens per codebook")->capture_default_str();
   sub->add_option("--codes", o->codes, "codes per codebook")->capture_default_str();
   sub->add_option("--dead-after", o->dead_after, "idle batches before a code restarts")
       ->capture_default_str();
