@@ -140,14 +140,21 @@ TEST_F(LamToolsTest, TrainsBothStagesLabelsTheDatasetsAndInspects) {
 }
 
 TEST_F(LamToolsTest, GenieAndPixelTargetVariantsTrain) {
-  ASSERT_EQ(Run(Train("1", "genie", {"--variant", "genie"})), 0) << Slurp(last_log_);
+  ASSERT_EQ(Run(Train("1", "genie", {"--variant", "genie", "--queries", "2"})), 0)
+      << Slurp(last_log_);
   EXPECT_NE(Slurp(last_log_).find("| genie (all change) | arm7 |"), std::string::npos);
+  EXPECT_NE(Slurp(dir_ + "/genie/train_config.yaml").find("queries: 2"), std::string::npos);
   ASSERT_EQ(Run(Train("1", "pixels", {"--target", "pixels"})), 0) << Slurp(last_log_);
   EXPECT_NE(Slurp(last_log_).find("| TI (stage 1) | arm7 |"), std::string::npos);
   // Stage 2 keeps stage 1's pixel target; here with one encoder for both codebooks.
   ASSERT_EQ(Run(Train("2", "pixels2", {"--init", dir_ + "/pixels", "--ti-encoder", "shared"})), 0)
       << Slurp(last_log_);
   EXPECT_EQ(Slurp(last_log_).find("frozen stage-1 encoder"), std::string::npos);
+  // A frozen-encoder stage 2 whose TC encoder and decoder start from new weights.
+  ASSERT_EQ(Run(Train("2", "pixels2f", {"--init", dir_ + "/pixels", "--tc-init", "fresh"})), 0)
+      << Slurp(last_log_);
+  EXPECT_NE(Slurp(last_log_).find("frozen stage-1 encoder"), std::string::npos);
+  EXPECT_NE(Slurp(dir_ + "/pixels2f/train_config.yaml").find("tc_init: fresh"), std::string::npos);
 }
 
 TEST_F(LamToolsTest, ProbeComparesFoldersOnTheSameData) {
@@ -190,6 +197,10 @@ TEST_F(LamToolsTest, BadInputIsAConfigErrorNamingTheKey) {
   EXPECT_NE(Slurp(last_log_).find("voxels"), std::string::npos);
   EXPECT_EQ(Run(Train("1", "bad", {"--ti-encoder", "frozen"})), 2);  // a stage-2 choice
   EXPECT_NE(Slurp(last_log_).find("--ti-encoder"), std::string::npos) << Slurp(last_log_);
+  EXPECT_EQ(
+      Run(Train("2", "bad", {"--init", "s1", "--tc-init", "fresh", "--ti-encoder", "shared"})),
+      2);  // a fresh TC encoder needs the frozen copy beside it
+  EXPECT_NE(Slurp(last_log_).find("--tc-init"), std::string::npos) << Slurp(last_log_);
   EXPECT_EQ(Run(Train("2", "bad2", {"--init", dir_ + "/genie_missing"})), 1);
   EXPECT_NE(Slurp(last_log_).find("genie_missing"), std::string::npos) << Slurp(last_log_);
 }
