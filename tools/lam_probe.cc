@@ -21,6 +21,7 @@ using namespace anyact::learning::lam;
 struct LamProbeOptions {
   std::vector<std::string> lams, data;
   int stride = 1, threads = 2;
+  int folds = 1;  // held-out folds averaged (1 in 5 episodes held out in each)
 };
 
 // What the reference probes read: each episode's pair interval and backbone features. Folders
@@ -38,6 +39,15 @@ uint64_t PairsKey(const PairDataset& data) {
 int Run(const LamProbeOptions& o) {
   if (o.stride < 1)
     throw core::ConfigError("lam probe", "--stride", std::to_string(o.stride), "must be >= 1");
+  ProbeOptions po;
+  po.folds = o.folds;
+  if (o.folds < 1 || o.folds > po.holdout_every) {
+    throw core::ConfigError("lam probe", "--folds", std::to_string(o.folds),
+                            "must be in [1, " + std::to_string(po.holdout_every) + "]");
+  }
+  if (o.folds > 1)
+    std::printf("Scores: the mean of %d folds, each holding out 1 episode in %d.\n", o.folds,
+                po.holdout_every);
   std::vector<std::pair<std::string, ProbeRow>> summary;
   std::vector<uint64_t> keys;  // of the pairs whose references are in the summary
   for (size_t i = 0; i < o.lams.size(); ++i) {
@@ -54,7 +64,7 @@ int Run(const LamProbeOptions& o) {
     const bool new_pairs = std::find(keys.begin(), keys.end(), key) == keys.end();
     if (new_pairs) keys.push_back(key);
     const std::vector<ProbeRow> rows =
-        ProbeRows(labelled.data, labelled.labels, lam.model->options(), new_pairs);
+        ProbeRows(labelled.data, labelled.labels, lam.model->options(), new_pairs, po);
     std::printf("%s", ProbeTable(rows).c_str());
     for (const ProbeRow& row : rows) {
       const bool reference = row.tokens.ends_with("(reference)");
@@ -86,6 +96,9 @@ void RegisterLamProbe(CLI::App* lam) {
       ->check(CLI::ExistingFile);
   sub->add_option("--stride", o->stride, "frames between pairs")->capture_default_str();
   sub->add_option("--threads", o->threads, "compute threads")->capture_default_str();
+  sub->add_option("--folds", o->folds,
+                  "cross-validate: average the held-out scores of this many folds (1-5)")
+      ->capture_default_str();
   SetAction(sub, [o] { return Run(*o); });
 }
 

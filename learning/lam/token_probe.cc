@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "core/error.h"
+
 namespace anyact::learning::lam {
 namespace {
 
@@ -99,8 +101,41 @@ std::vector<ProbeResult> ProbeFeatures(const PairDataset& data, FeatureInput inp
   return ProbeInputs(data, torch::cat({x, torch::ones({x.size(0), 1}, torch::kDouble)}, 1), o);
 }
 
+void ProbeOptions::Validate() const {
+  auto bad = [](const char* key, int value, const char* why) {
+    throw core::ConfigError("probe", key, std::to_string(value), why);
+  };
+  if (holdout_every < 2) bad("holdout_every", holdout_every, "must be >= 2");
+  if (fold < 0 || fold >= holdout_every) bad("fold", fold, "must be in [0, holdout_every)");
+  if (folds < 1 || fold + folds > holdout_every)
+    bad("folds", folds, "must be >= 1 and leave fold + folds <= holdout_every");
+}
+
 std::vector<ProbeResult> ProbeInputs(const PairDataset& data, const torch::Tensor& x_all,
                                      const ProbeOptions& options) {
+  options.Validate();
+  if (options.folds > 1) {
+    // Each embodiment's scores averaged over the folds in which it has train and test pairs.
+    std::map<std::string, std::pair<ProbeResult, int>> sum;
+    for (int f = options.fold; f < options.fold + options.folds; ++f) {
+      ProbeOptions one = options;
+      one.fold = f, one.folds = 1;
+      for (const ProbeResult& r : ProbeInputs(data, x_all, one)) {
+        auto [it, added] = sum.try_emplace(r.embodiment, r, 1);
+        if (added) continue;
+        ProbeResult& s = it->second.first;
+        s.train_pairs += r.train_pairs, s.test_pairs += r.test_pairs;
+        s.score += r.score, s.baseline += r.baseline;
+        ++it->second.second;
+      }
+    }
+    std::vector<ProbeResult> results;
+    for (auto& [name, sn] : sum) {
+      sn.first.score /= sn.second, sn.first.baseline /= sn.second;
+      results.push_back(sn.first);
+    }
+    return results;
+  }
   TORCH_CHECK(x_all.dim() == 2 && x_all.size(0) == data.num_pairs(), "probe: inputs ",
               x_all.sizes(), " are not pairs x F for ", data.num_pairs(), " pairs");
   // Rows of each embodiment, split by episode.
@@ -119,7 +154,7 @@ std::vector<ProbeResult> ProbeInputs(const PairDataset& data, const torch::Tenso
         e.discrete ? e.actions[f.first] : e.actions.slice(0, f.first, f.second).mean(0);
     Rows& r = by_embodiment[e.embodiment];
     r.discrete = e.discrete;
-    const bool held_out = ei % options.holdout_every == 0;
+    const bool held_out = ei % options.holdout_every == options.fold;
     (held_out ? r.test : r.train).push_back(p);
     (held_out ? r.test_y : r.train_y).push_back(y.to(torch::kDouble));
   }
@@ -173,19 +208,21 @@ std::string ErrorTable(const PairLabels& labels) {
 }
 
 std::vector<ProbeRow> ProbeRows(const PairDataset& data, const PairLabels& labels,
-                                const LamOptions& mo, bool references) {
+                                const LamOptions& mo, bool references,
+                                const ProbeOptions& options) {
   std::vector<ProbeRow> rows;
   rows.push_back({!mo.language ? "genie (all change)" : "TI (stage 1)",
-                  ProbeTokens(data, labels.ti, mo.num_codes)});
+                  ProbeTokens(data, labels.ti, mo.num_codes, options)});
   if (labels.tc.defined()) {
-    rows.push_back({"TC (stage 2)", ProbeTokens(data, labels.tc, mo.num_codes)});
+    rows.push_back({"TC (stage 2)", ProbeTokens(data, labels.tc, mo.num_codes, options)});
     rows.push_back(
         {"TI + TC", ProbeTokens(data, torch::cat({labels.ti, labels.tc + mo.num_codes}, 1),
-                                2 * mo.num_codes)});
+                                2 * mo.num_codes, options)});
   }
   if (references) {
-    rows.push_back({"feature change (reference)", ProbeFeatures(data, FeatureInput::kChange)});
-    rows.push_back({"o_t alone (reference)", ProbeFeatures(data, FeatureInput::kCurrent)});
+    rows.push_back(
+        {"feature change (reference)", ProbeFeatures(data, FeatureInput::kChange, options)});
+    rows.push_back({"o_t alone (reference)", ProbeFeatures(data, FeatureInput::kCurrent, options)});
   }
   return rows;
 }

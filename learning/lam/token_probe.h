@@ -44,7 +44,12 @@ struct ProbeResult {
 
 struct ProbeOptions {
   double ridge = 1e-2;
-  int holdout_every = 5;  // episodes with index % holdout_every == 0 are held out
+  int holdout_every = 5;  // episodes with index % holdout_every == fold are held out
+  int fold = 0;
+  // Cross-validation: folds fold, fold + 1, ... are each held out in turn and the scores and
+  // baselines averaged; train / test pairs are then summed over the folds.
+  int folds = 1;
+  void Validate() const;  // throws core::ConfigError naming the key and value
 };
 
 // tokens: num_pairs x N int64 code ids (one codebook, or several side by side with ids offset
@@ -76,7 +81,8 @@ struct ProbeRow {
 // Every probe of a model's labels: its own codebook(s), both side by side for stage 2, then
 // (with references) the feature-change and o_t-alone probes.
 std::vector<ProbeRow> ProbeRows(const PairDataset& data, const PairLabels& labels,
-                                const LamOptions& mo, bool references = true);
+                                const LamOptions& mo, bool references = true,
+                                const ProbeOptions& options = {});
 
 // The markdown table of probe rows, one line per token set and embodiment.
 std::string ProbeTable(const std::vector<ProbeRow>& rows);

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.h"
 #include "learning/datasets/hdf5_dataset.h"
 
 namespace anyact::learning::lam {
@@ -47,6 +48,32 @@ TEST(TokenProbeTest, ActionTokensScoreOneConstantTokensScoreTheBaseline) {
     EXPECT_EQ(r.test_pairs, 2 * (r.discrete ? 20 : 19)) << r.embodiment;  // episodes 0 and 5
     EXPECT_GT(r.score, 0.99) << r.embodiment;
   }
+  // Five folds: each one's scores averaged, every pair held out once.
+  auto noisy = tokens.clone();
+  noisy.select(1, 1).copy_(torch::randint(0, 8, {data.num_pairs()}, torch::kInt64));
+  noisy.select(1, 0).masked_fill_(torch::rand({data.num_pairs()}) < 0.3, 7);
+  ProbeOptions cv;
+  cv.folds = 5;
+  const auto all = ProbeTokens(data, noisy, 8, cv);
+  ASSERT_EQ(all.size(), 2u);
+  for (const ProbeResult& r : all) {
+    double mean = 0;
+    int64_t test = 0;
+    for (int f = 0; f < 5; ++f) {
+      ProbeOptions one;
+      one.fold = f;
+      for (const ProbeResult& fr : ProbeTokens(data, noisy, 8, one)) {
+        if (fr.embodiment != r.embodiment) continue;
+        mean += fr.score / 5, test += fr.test_pairs;
+      }
+    }
+    EXPECT_NEAR(r.score, mean, 1e-12) << r.embodiment;
+    EXPECT_LT(r.score, 0.99) << r.embodiment;  // the noise costs something
+    EXPECT_EQ(test, r.test_pairs);
+    EXPECT_EQ(r.test_pairs + r.train_pairs, 5 * 10 * (r.discrete ? 20 : 19));  // 10 episodes
+  }
+  cv.folds = 6;
+  EXPECT_THROW(ProbeTokens(data, noisy, 8, cv), core::ConfigError);
   const auto none = ProbeTokens(data, torch::zeros_like(tokens), 8);
   for (const ProbeResult& r : none) {
     if (r.discrete) {
