@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <set>
 
 #include <torch/torch.h>
 
@@ -50,8 +51,13 @@ struct TrainLamOptions {
   int64_t dead_after = 50, max_words = 24;
   int64_t log_every = 20, checkpoint_every = 200;
   bool resume = false;
+  bool probe = true;  // the probe table after training (lam probe gives cross-validated ones)
   int threads = 2;
+  std::set<std::string> given;  // the size flags set on the command line
 };
+
+// The flags of the model's sizes, which a stage 2 or a resumed run takes from its model.
+constexpr const char* kSizeFlags[] = {"--model-dim", "--blocks", "--heads", "--queries", "--codes"};
 
 void Validate(const TrainLamOptions& o) {
   const std::string src = "train lam";
@@ -87,6 +93,23 @@ void Validate(const TrainLamOptions& o) {
     throw core::ConfigError(src, "--threads", std::to_string(o.threads), "must be >= 1");
   for (const std::string& f : o.data)
     if (!fs::exists(f)) throw core::ConfigError(src, "--data", f, "no such file");
+}
+
+// A stage 2 or a resumed run keeps its model's sizes; a size flag that disagrees is refused.
+void AdoptSizes(const LamOptions& m, TrainLamOptions* o) {
+  const std::pair<int64_t*, int64_t> sizes[] = {{&o->model_dim, m.model_dim},
+                                                {&o->blocks, m.encoder_blocks},
+                                                {&o->heads, m.heads},
+                                                {&o->queries, m.num_queries},
+                                                {&o->codes, m.num_codes}};
+  for (size_t i = 0; i < std::size(sizes); ++i) {
+    auto [flag, model] = sizes[i];
+    if (o->given.contains(kSizeFlags[i]) && *flag != model) {
+      throw core::ConfigError("train lam", kSizeFlags[i], std::to_string(*flag),
+                              "the model it continues has " + std::to_string(model));
+    }
+    *flag = model;
+  }
 }
 
 void SetLearningRate(torch::optim::AdamW& opt, double lr) {
@@ -158,8 +181,8 @@ void WriteConfig(const TrainLamOptions& o, const fs::path& path) {
       << "\nwindow_s: " << o.window_s << "\nnav_rate_hz: " << o.nav_rate_hz
       << "\nstride: " << o.stride << "\nsteps: " << o.steps << "\nbatch: " << o.batch
       << "\nlr: " << o.lr << "\nseed: " << o.seed << "\nmodel_dim: " << o.model_dim
-      << "\nblocks: " << o.blocks << "\nqueries: " << o.queries << "\ncodes: " << o.codes
-      << "\nti_encoder: "
+      << "\nblocks: " << o.blocks << "\nheads: " << o.heads << "\nqueries: " << o.queries
+      << "\ncodes: " << o.codes << "\nti_encoder: "
       << (o.stage != 2           ? "none"
           : o.ti_encoder.empty() ? "frozen"
                                  : o.ti_encoder)
@@ -181,13 +204,12 @@ torch::Tensor FrozenStageOneIds(LatentActionModel& model, const PairDataset& dat
   return torch::cat(parts);
 }
 
-int Run(const TrainLamOptions& o) {
+int Run(TrainLamOptions o) {
   Validate(o);
   UseThreadsFor(ComputePhase::kConvolution, o.threads);
   torch::manual_seed(o.seed);
   const fs::path out(o.out);
   fs::create_directories(out);
-  WriteConfig(o, out / "train_config.yaml");
   const bool resuming = o.resume && fs::exists(out / "checkpoint.pt");
   const fs::path init = resuming ? out : fs::path(o.init);
 
@@ -208,6 +230,8 @@ int Run(const TrainLamOptions& o) {
     }
   }
   const LatentActionModel& earlier = resuming ? resumed : stage1;
+  if (earlier) AdoptSizes(earlier->options(), &o);
+  WriteConfig(o, out / "train_config.yaml");
   const bool pixels = earlier ? earlier->options().target_dim > 0 : o.target == "pixels";
 
   // The backbone decides the frame size. Stage 2 and a resumed run keep the folder's backbone
@@ -392,7 +416,7 @@ int Run(const TrainLamOptions& o) {
       all_ti.Perplexity(), static_cast<long long>(all_ti.InUse()),
       static_cast<long long>(mo.num_codes), all_tc.Perplexity(),
       static_cast<long long>(all_tc.InUse()));
-  std::printf("%s", ProbeTable(data, labels, mo).c_str());
+  if (o.probe) std::printf("%s", ProbeTable(data, labels, mo).c_str());
   std::printf(
       "\nwrote %s/{lam.pt,backbone.pt,losses.csv,losses.png,train_config.yaml%s}; %lld pairs "
       "labelled\n",
@@ -449,7 +473,12 @@ void RegisterTrainLam(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--resume", o->resume, "continue from --out's checkpoint");
   sub->add_option("--threads", o->threads, "BLAS threads")->capture_default_str();
-  SetAction(sub, [o] { return Run(*o); });
+  sub->add_flag("!--no-probe", o->probe, "skip the probe table at the end (lam probe makes one)");
+  SetAction(sub, [o, sub] {
+    for (const char* flag : kSizeFlags)
+      if (sub->count(flag) > 0) o->given.insert(flag);
+    return Run(*o);
+  });
 }
 
 }  // namespace anyact::tools

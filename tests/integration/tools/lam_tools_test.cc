@@ -150,11 +150,22 @@ TEST_F(LamToolsTest, GenieAndPixelTargetVariantsTrain) {
   ASSERT_EQ(Run(Train("2", "pixels2", {"--init", dir_ + "/pixels", "--ti-encoder", "shared"})), 0)
       << Slurp(last_log_);
   EXPECT_EQ(Slurp(last_log_).find("frozen stage-1 encoder"), std::string::npos);
-  // A frozen-encoder stage 2 whose TC encoder and decoder start from new weights.
-  ASSERT_EQ(Run(Train("2", "pixels2f", {"--init", dir_ + "/pixels", "--tc-init", "fresh"})), 0)
+  // A frozen-encoder stage 2 whose TC encoder and decoder start from new weights; no probe.
+  ASSERT_EQ(
+      Run(Train("2", "pixels2f", {"--init", dir_ + "/pixels", "--tc-init", "fresh", "--no-probe"})),
+      0)
       << Slurp(last_log_);
   EXPECT_NE(Slurp(last_log_).find("frozen stage-1 encoder"), std::string::npos);
-  EXPECT_NE(Slurp(dir_ + "/pixels2f/train_config.yaml").find("tc_init: fresh"), std::string::npos);
+  EXPECT_NE(Slurp(last_log_).find("| 2 | 6 |"), std::string::npos) << Slurp(last_log_);
+  EXPECT_EQ(Slurp(last_log_).find("| TC (stage 2) |"), std::string::npos) << Slurp(last_log_);
+  const std::string config = Slurp(dir_ + "/pixels2f/train_config.yaml");
+  EXPECT_NE(config.find("tc_init: fresh"), std::string::npos);
+  EXPECT_NE(config.find("model_dim: 32\nblocks: 1\nheads: 2\nqueries: 4"), std::string::npos)
+      << config;
+  // Stage 2 takes stage 1's sizes: a size flag that disagrees is refused, naming it.
+  EXPECT_EQ(Run(Train("2", "pixels2q", {"--init", dir_ + "/pixels", "--queries", "2"})), 2);
+  EXPECT_NE(Slurp(last_log_).find("--queries"), std::string::npos) << Slurp(last_log_);
+  EXPECT_NE(Slurp(last_log_).find("has 4"), std::string::npos) << Slurp(last_log_);
 }
 
 TEST_F(LamToolsTest, ProbeComparesFoldersOnTheSameData) {
