@@ -56,8 +56,18 @@ struct TrainLamOptions {
   std::set<std::string> given;  // the size flags set on the command line
 };
 
-// The flags of the model's sizes, which a stage 2 or a resumed run takes from its model.
-constexpr const char* kSizeFlags[] = {"--model-dim", "--blocks", "--heads", "--queries", "--codes"};
+// The size flags, which a stage 2 or a resumed run takes from the model it continues.
+struct SizeFlag {
+  const char* flag;
+  int64_t TrainLamOptions::*value;
+  int64_t LamOptions::*model;
+};
+constexpr SizeFlag kSizeFlags[] = {
+    {"--model-dim", &TrainLamOptions::model_dim, &LamOptions::model_dim},
+    {"--blocks", &TrainLamOptions::blocks, &LamOptions::encoder_blocks},
+    {"--heads", &TrainLamOptions::heads, &LamOptions::heads},
+    {"--queries", &TrainLamOptions::queries, &LamOptions::num_queries},
+    {"--codes", &TrainLamOptions::codes, &LamOptions::num_codes}};
 
 void Validate(const TrainLamOptions& o) {
   const std::string src = "train lam";
@@ -97,18 +107,12 @@ void Validate(const TrainLamOptions& o) {
 
 // A stage 2 or a resumed run keeps its model's sizes; a size flag that disagrees is refused.
 void AdoptSizes(const LamOptions& m, TrainLamOptions* o) {
-  const std::pair<int64_t*, int64_t> sizes[] = {{&o->model_dim, m.model_dim},
-                                                {&o->blocks, m.encoder_blocks},
-                                                {&o->heads, m.heads},
-                                                {&o->queries, m.num_queries},
-                                                {&o->codes, m.num_codes}};
-  for (size_t i = 0; i < std::size(sizes); ++i) {
-    auto [flag, model] = sizes[i];
-    if (o->given.contains(kSizeFlags[i]) && *flag != model) {
-      throw core::ConfigError("train lam", kSizeFlags[i], std::to_string(*flag),
-                              "the model it continues has " + std::to_string(model));
+  for (const SizeFlag& f : kSizeFlags) {
+    if (o->given.contains(f.flag) && o->*f.value != m.*f.model) {
+      throw core::ConfigError("train lam", f.flag, std::to_string(o->*f.value),
+                              "the model it continues has " + std::to_string(m.*f.model));
     }
-    *flag = model;
+    o->*f.value = m.*f.model;
   }
 }
 
@@ -475,8 +479,8 @@ void RegisterTrainLam(CLI::App& app) {
   sub->add_option("--threads", o->threads, "BLAS threads")->capture_default_str();
   sub->add_flag("!--no-probe", o->probe, "skip the probe table at the end (lam probe makes one)");
   SetAction(sub, [o, sub] {
-    for (const char* flag : kSizeFlags)
-      if (sub->count(flag) > 0) o->given.insert(flag);
+    for (const SizeFlag& f : kSizeFlags)
+      if (sub->count(f.flag) > 0) o->given.insert(f.flag);
     return Run(*o);
   });
 }
