@@ -2,6 +2,7 @@
 // The options every arm verb shares: which embodiment, suite and task; and the task-irrelevant
 // motion drawn into recorded frames.
 
+#include <cstdint>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -25,10 +26,17 @@ inline void AddArmTaskOptions(CLI::App* sub, ArmTaskOptions* o) {
 
 // Task-irrelevant motion in the frames only: a wandering camera and wandering spheres.
 struct FrameMotionOptions {
-  double camera_motion = 0;    // CameraMotion amplitude
-  int distractors = 0;         // Distractors count
-  double distractor_size = 1;  // Distractors scale
+  double camera_motion = 0;                // CameraMotion amplitude
+  int distractors = 0;                     // Distractors count
+  double distractor_size = 1;              // Distractors scale
+  std::string distractor_motion = "sway";  // Distractors::Motion by name
 };
+
+inline sim::arm::Distractors MakeDistractors(const FrameMotionOptions& o, uint64_t seed) {
+  return sim::arm::Distractors(
+      o.distractors, seed, o.distractor_size,
+      sim::arm::Distractors::MotionFromName(o.distractor_motion, "--distractor-motion"));
+}
 
 inline void AddFrameMotionOptions(CLI::App* sub, FrameMotionOptions* o) {
   sub->add_option("--camera-motion", o->camera_motion,
@@ -43,6 +51,10 @@ inline void AddFrameMotionOptions(CLI::App* sub, FrameMotionOptions* o) {
                   "scales the spheres' radius (4-6 cm) and sway (5-15 cm at 0.1-0.4 Hz)")
       ->capture_default_str()
       ->check(CLI::Range(0.25, sim::arm::Distractors::kMaxScale));
+  sub->add_option("--distractor-motion", o->distractor_motion,
+                  "sway (slow Lissajous paths) or jump (hops between 16 spots every 0.3-0.6 s)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"sway", "jump"}));
 }
 
 inline void CheckImageSize(int size, const char* verb) {

@@ -91,8 +91,7 @@ int RunWorker(const DatagenArmOptions& o, int k) {
     if (r.success) {
       // The camera's path has its own draws, apart from the expert's.
       const arm::CameraMotion camera(o.motion.camera_motion, expert.seed ^ 0x5bd1e995u);
-      const arm::Distractors distractors(o.motion.distractors, expert.seed ^ 0x27d4eb2fu,
-                                         o.motion.distractor_size);
+      const arm::Distractors distractors = MakeDistractors(o.motion, expert.seed ^ 0x27d4eb2fu);
       demo = arm::ReplayAndRecord(scene.get(), j.init, arm::DropNoOps(r.actions), renderer.get(),
                                   camera, distractors);
     }

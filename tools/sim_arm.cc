@@ -89,7 +89,7 @@ int Run(const SimArmOptions& o) {
   }
   std::vector<cv::Mat> frames;
   const arm::CameraMotion camera(o.motion.camera_motion, o.seed);
-  const arm::Distractors distractors(o.motion.distractors, o.seed, o.motion.distractor_size);
+  const arm::Distractors distractors = MakeDistractors(o.motion, o.seed);
   scene.Reset(o.init);
   for (int i = 0; i < arm::kSettleSteps; ++i) (void)scene.robot().Step(scene.robot().NoOp());
   for (size_t t = 0; t <= r.actions.size(); ++t) {

@@ -71,7 +71,8 @@ learning::Demo ReplayAndRecord(ArmScene* scene, int index, const std::vector<Act
                   {"pretraining", design.pretraining ? "true" : "false"},
                   {"camera_motion", std::to_string(camera.amplitude())},
                   {"distractors", std::to_string(distractors.count())},
-                  {"distractor_size", std::to_string(distractors.scale())}};
+                  {"distractor_size", std::to_string(distractors.scale())},
+                  {"distractor_motion", Distractors::Name(distractors.motion())}};
   std::vector<uint8_t> rgb;
   for (const Action& a : actions) {
     if (renderer) {

@@ -5,6 +5,8 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -196,6 +198,57 @@ TEST(DistractorsTest, BoundedMovingAndFixedBySeed) {
   EXPECT_EQ(big.scale(), Distractors::kMaxScale);
   EXPECT_THROW(Distractors(1, 1, 0.1), core::ConfigError);
   EXPECT_THROW(Distractors(1, 1, Distractors::kMaxScale + 0.1), core::ConfigError);
+}
+
+TEST(DistractorsTest, JumpModeHopsBetweenSixteenSpotsAndForgetsWithinASecond) {
+  using Motion = Distractors::Motion;
+  const Distractors sway(3, 5), jump(3, 5, 1.0, Motion::kJump), again(3, 5, 1.0, Motion::kJump);
+  const Distractors other(3, 6, 1.0, Motion::kJump);
+  EXPECT_EQ(jump.motion(), Motion::kJump);
+  EXPECT_EQ(sway.motion(), Motion::kSway);
+  const double step = 0.01, span = 30;
+  std::vector<std::set<std::pair<double, double>>> spots(3);
+  std::vector<int> hops(3, 0);
+  int same_after_a_second = 0, pairs = 0, differs_from_other = 0;
+  for (double t = 0; t < span; t += step) {
+    const auto now = jump.At(t), next = jump.At(t + step), later = jump.At(t + 1.0);
+    ASSERT_EQ(now.size(), 3u);
+    EXPECT_EQ(now[0].pos, again.At(t)[0].pos);
+    if (now[0].pos != other.At(t)[0].pos) ++differs_from_other;
+    for (size_t i = 0; i < now.size(); ++i) {
+      EXPECT_DOUBLE_EQ(now[i].radius, sway.At(t)[i].radius);  // the same spheres, moved otherwise
+      EXPECT_DOUBLE_EQ(now[i].pos[2], now[i].radius);
+      // A cell centre of the 4 x 4 grid: x in {+-1/8, +-3/8} of 2 kReachX, y likewise.
+      for (int a = 0; a < 2; ++a) {
+        const double reach = a == 0 ? Distractors::kReachX : Distractors::kReachY;
+        const double cell = (now[i].pos[a] / reach + 1) / 2 * 4 - 0.5;
+        EXPECT_NEAR(cell, std::round(cell), 1e-9);
+        EXPECT_LE(std::abs(now[i].pos[a]), reach);
+      }
+      spots[i].insert({now[i].pos[0], now[i].pos[1]});
+      if (next[i].pos != now[i].pos) ++hops[i];
+      same_after_a_second += later[i].pos == now[i].pos;
+      ++pairs;
+    }
+  }
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_GE(spots[i].size(), 14u) << i;  // 16 spots, each dwell a fresh draw
+    // One dwell of 0.3-0.6 s per spot; a draw repeats its spot 1 time in 16.
+    EXPECT_GE(hops[i], static_cast<int>(span / Distractors::kMaxDwell * 0.8)) << i;
+    EXPECT_LE(hops[i], static_cast<int>(span / Distractors::kMinDwell) + 1) << i;
+  }
+  // A frame pair a second apart shares a sphere's spot only by chance (1 in 16).
+  EXPECT_LT(same_after_a_second, pairs / 8);
+  EXPECT_GT(differs_from_other, static_cast<int>(span / step) / 2);
+  EXPECT_EQ(Distractors::MotionFromName("jump", "--distractor-motion"), Motion::kJump);
+  EXPECT_EQ(Distractors::MotionFromName("sway", "--distractor-motion"), Motion::kSway);
+  try {
+    (void)Distractors::MotionFromName("hop", "--distractor-motion");
+    ADD_FAILURE() << "no error for an unknown motion";
+  } catch (const core::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("--distractor-motion"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("hop"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
