@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -54,7 +55,8 @@ inline void AddFrameMotionOptions(CLI::App* sub, FrameMotionOptions* o) {
   sub->add_option("--distractor-motion", o->distractor_motion,
                   "sway (slow Lissajous paths) or jump (hops between 16 spots every 0.3-0.6 s)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"sway", "jump"}));
+      ->check(CLI::IsMember(std::vector<std::string>(sim::arm::Distractors::kMotionNames.begin(),
+                                                     sim::arm::Distractors::kMotionNames.end())));
 }
 
 inline void CheckImageSize(int size, const char* verb) {

@@ -47,14 +47,13 @@ Distractors::Distractors(int count, uint64_t seed, double scale, Motion motion)
 }
 
 Distractors::Motion Distractors::MotionFromName(const std::string& name, const std::string& key) {
-  if (name == "sway") return Motion::kSway;
-  if (name == "jump") return Motion::kJump;
+  for (size_t i = 0; i < kMotionNames.size(); ++i) {
+    if (name == kMotionNames[i]) return static_cast<Motion>(i);
+  }
   throw core::ConfigError("distractors", key, name, "must be sway or jump");
 }
 
-const char* Distractors::Name(Motion motion) { return motion == Motion::kJump ? "jump" : "sway"; }
-
-std::array<double, 2> Distractors::JumpSpot(const Path& p, double seconds) const {
+std::array<double, 2> Distractors::JumpSpot(const Path& p, double seconds) {
   constexpr int kSide = 4;
   static_assert(kSide * kSide == kJumpSpots);
   uint64_t h = p.jump_seed ^ static_cast<uint64_t>(std::floor((seconds + p.offset) / p.dwell));

@@ -38,17 +38,18 @@ class Distractors {
   Distractors() = default;  // none
   // Throws core::ConfigError unless 0 <= count <= kMaxCount and 0.25 <= scale <= kMaxScale.
   // scale multiplies each sphere's radius and sway (so its speed too); the draws do not depend
-  // on it, so a scale of 1 gives the paths of earlier datasets.
-  // Sway paths do not depend on motion: kSway gives the paths of earlier datasets.
+  // on it (nor on motion), so a scale of 1 with kSway gives the paths of earlier datasets.
   Distractors(int count, uint64_t seed, double scale = 1.0, Motion motion = Motion::kSway);
   std::vector<VisualSphere> At(double seconds) const;
   int count() const { return static_cast<int>(paths_.size()); }
   double scale() const { return scale_; }
   Motion motion() const { return motion_; }
 
-  // "sway" or "jump"; anything else is a core::ConfigError naming `key` and the value.
+  // The names of Motion's values, in its order (the CLI's choices read them too).
+  static constexpr std::array<const char*, 2> kMotionNames = {"sway", "jump"};
+  // A name of kMotionNames; anything else is a core::ConfigError naming `key` and the value.
   static Motion MotionFromName(const std::string& name, const std::string& key);
-  static const char* Name(Motion motion);
+  static const char* Name(Motion motion) { return kMotionNames[static_cast<int>(motion)]; }
 
  private:
   struct Path {
@@ -58,7 +59,7 @@ class Distractors {
     uint64_t jump_seed;    // jump mode: hashed with the dwell's index into a spot
     double dwell, offset;  // jump mode: seconds per spot, and where in its first dwell t = 0 is
   };
-  std::array<double, 2> JumpSpot(const Path& p, double seconds) const;
+  static std::array<double, 2> JumpSpot(const Path& p, double seconds);
 
   std::vector<Path> paths_;
   double scale_ = 1.0;
