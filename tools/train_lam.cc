@@ -19,6 +19,7 @@
 #include "core/log.h"
 #include "core/progress.h"
 #include "learning/lam/latent_action_model.h"
+#include "learning/lam/lr_schedule.h"
 #include "learning/lam/pair_dataset.h"
 #include "learning/lam/patch_backbone.h"
 #include "learning/lam/token_probe.h"
@@ -43,6 +44,7 @@ struct TrainLamOptions {
   std::string out, init, backbone;
   int64_t steps = 2000, batch = 32, warmup = 100;
   double lr = 3e-4, weight_decay = 0.01, clip = 1.0;
+  std::string lr_schedule = "constant";  // or cosine: down to a tenth of --lr at --steps
   uint64_t seed = 1;
   int64_t backbone_steps = 300, backbone_batch = 32;
   double window_s = 1.0, nav_rate_hz = 1.0;
@@ -184,9 +186,10 @@ void WriteConfig(const TrainLamOptions& o, const fs::path& path) {
   out << "stage: " << o.stage << "\nvariant: " << o.variant << "\ntarget: " << o.target
       << "\nwindow_s: " << o.window_s << "\nnav_rate_hz: " << o.nav_rate_hz
       << "\nstride: " << o.stride << "\nsteps: " << o.steps << "\nbatch: " << o.batch
-      << "\nlr: " << o.lr << "\nseed: " << o.seed << "\nmodel_dim: " << o.model_dim
-      << "\nblocks: " << o.blocks << "\nheads: " << o.heads << "\nqueries: " << o.queries
-      << "\ncodes: " << o.codes << "\nti_encoder: "
+      << "\nlr: " << o.lr << "\nlr_schedule: " << o.lr_schedule << "\nwarmup: " << o.warmup
+      << "\nseed: " << o.seed << "\nmodel_dim: " << o.model_dim << "\nblocks: " << o.blocks
+      << "\nheads: " << o.heads << "\nqueries: " << o.queries << "\ncodes: " << o.codes
+      << "\nti_encoder: "
       << (o.stage != 2           ? "none"
           : o.ti_encoder.empty() ? "frozen"
                                  : o.ti_encoder)
@@ -358,14 +361,17 @@ int Run(TrainLamOptions o) {
   const auto start = std::chrono::steady_clock::now();
   auto window_start = start;
   const int64_t first_step = step;
+  const LrSchedule schedule{.base = o.lr,
+                            .warmup = o.warmup,
+                            .total = o.steps,
+                            .kind = LrSchedule::KindFromName(o.lr_schedule, "--lr-schedule")};
   {
     // Counts this run's steps only, so the rate and eta stay right after --resume.
     core::Progress progress("train lam stage " + std::to_string(mo.stage),
                             std::max<int64_t>(o.steps - first_step, 0));
     while (step < o.steps) {
       ++step;
-      const double lr =
-          o.lr * std::min(1.0, static_cast<double>(step) / std::max<int64_t>(o.warmup, 1));
+      const double lr = schedule.At(step);
       SetLearningRate(opt, lr);
       const PairDataset::Batch b = data.Sample(o.batch, words, mo.max_words);
       opt.zero_grad();
@@ -457,6 +463,11 @@ void RegisterTrainLam(CLI::App& app) {
   sub->add_option("--batch", o->batch, "frame pairs per step")->capture_default_str();
   sub->add_option("--lr", o->lr, "AdamW learning rate")->capture_default_str();
   sub->add_option("--warmup", o->warmup, "linear warm-up steps")->capture_default_str();
+  sub->add_option("--lr-schedule", o->lr_schedule,
+                  "after the warm-up: constant, or cosine down to a tenth of --lr at --steps")
+      ->check(CLI::IsMember(std::vector<std::string>(std::begin(LrSchedule::kKindNames),
+                                                     std::end(LrSchedule::kKindNames))))
+      ->capture_default_str();
   sub->add_option("--seed", o->seed, "torch seed")->capture_default_str();
   sub->add_option("--backbone-steps", o->backbone_steps, "backbone pretraining steps")
       ->capture_default_str();

@@ -1,6 +1,6 @@
-# Latent action model: frame pairs and code usage (no libtorch) and the torch parts, at tiny sizes.
+# Latent action model: frame pairs, code usage and the lr schedule (no libtorch) and the torch parts, at tiny sizes.
 anyact_test(lam_frame_pairs_test
-  SOURCES frame_pairs_test.cc code_usage_test.cc
+  SOURCES frame_pairs_test.cc code_usage_test.cc lr_schedule_test.cc
   LIBS anyact_lam
   LABELS unit)
 
