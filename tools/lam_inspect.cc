@@ -152,6 +152,7 @@ void RegisterLamInspect(CLI::App& app) {
   sub->add_option("--seed", o->seed, "which pairs of a group are shown")->capture_default_str();
   SetAction(sub, [o] { return Run(*o); });
   RegisterLamProbe(lam);
+  RegisterLamCurves(lam);
 }
 
 }  // namespace anyact::tools

@@ -18,6 +18,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "core/progress.h"
+#include "learning/lam/lam_folder.h"
 #include "learning/lam/latent_action_model.h"
 #include "learning/lam/lr_schedule.h"
 #include "learning/lam/pair_dataset.h"
@@ -181,7 +182,7 @@ void PlotLosses(const fs::path& out) {
 }
 
 // The run's settings; `anyact label` reads the frame window from it.
-void WriteConfig(const TrainLamOptions& o, const fs::path& path) {
+void WriteConfig(const TrainLamOptions& o, const std::string& init, const fs::path& path) {
   std::ofstream out(path);
   out << "stage: " << o.stage << "\nvariant: " << o.variant << "\ntarget: " << o.target
       << "\nwindow_s: " << o.window_s << "\nnav_rate_hz: " << o.nav_rate_hz
@@ -193,7 +194,9 @@ void WriteConfig(const TrainLamOptions& o, const fs::path& path) {
       << (o.stage != 2           ? "none"
           : o.ti_encoder.empty() ? "frozen"
                                  : o.ti_encoder)
-      << "\ntc_init: " << (o.stage == 2 ? o.tc_init : "none") << "\ndata:\n";
+      << "\ntc_init: " << (o.stage == 2 ? o.tc_init : "none");
+  if (!init.empty()) out << "\ninit: \"" << init << '"';
+  out << "\ndata:\n";
   for (const std::string& f : o.data) out << "  - \"" << f << "\"\n";
   if (!out) throw core::RuntimeError(path.string() + ": cannot write");
 }
@@ -238,7 +241,11 @@ int Run(TrainLamOptions o) {
   }
   const LatentActionModel& earlier = resuming ? resumed : stage1;
   if (earlier) AdoptSizes(earlier->options(), &o);
-  WriteConfig(o, out / "train_config.yaml");
+  // A resumed stage 2 keeps the init its first run recorded (`lam curves` chains the two).
+  const std::string init_folder = resuming         ? ReadInitFolder(out.string())
+                                  : o.init.empty() ? std::string()
+                                                   : fs::absolute(init).lexically_normal().string();
+  WriteConfig(o, init_folder, out / "train_config.yaml");
   const bool pixels = earlier ? earlier->options().target_dim > 0 : o.target == "pixels";
 
   // The backbone decides the frame size. Stage 2 and a resumed run keep the folder's backbone

@@ -23,6 +23,7 @@ void RegisterTrainLam(CLI::App& app);
 void RegisterLabel(CLI::App& app);
 void RegisterLamInspect(CLI::App& app);
 void RegisterLamProbe(CLI::App* lam);
+void RegisterLamCurves(CLI::App* lam);
 
 // The program's own command line (from /proc/self/cmdline), for verbs that re-run themselves
 // as workers.

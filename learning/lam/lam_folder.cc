@@ -10,16 +10,25 @@
 
 namespace anyact::learning::lam {
 
-FramePairParams ReadPairParams(const std::string& dir) {
-  const std::filesystem::path file = std::filesystem::path(dir) / "train_config.yaml";
-  FramePairParams p;
-  if (!std::filesystem::exists(file)) return p;
-  YAML::Node root;
+namespace {
+
+// train_config.yaml of a folder; a null node when there is none.
+YAML::Node LoadTrainConfig(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) return YAML::Node();
   try {
-    root = YAML::LoadFile(file.string());
+    return YAML::LoadFile(file.string());
   } catch (const YAML::Exception& e) {
     throw core::ConfigError(file.string(), "(file)", "", e.what());
   }
+}
+
+}  // namespace
+
+FramePairParams ReadPairParams(const std::string& dir) {
+  const std::filesystem::path file = std::filesystem::path(dir) / "train_config.yaml";
+  FramePairParams p;
+  const YAML::Node root = LoadTrainConfig(file);
+  if (!root) return p;
   for (auto [key, field] :
        {std::pair{"window_s", &p.window_s}, {"nav_rate_hz", &p.discrete_rate_hz}}) {
     if (!root[key]) continue;
@@ -35,6 +44,15 @@ FramePairParams ReadPairParams(const std::string& dir) {
     throw core::ConfigError(file.string(), "window_s/nav_rate_hz", "", e.what());
   }
   return p;
+}
+
+std::string ReadInitFolder(const std::string& dir) {
+  const std::filesystem::path file = std::filesystem::path(dir) / "train_config.yaml";
+  const YAML::Node root = LoadTrainConfig(file);
+  if (!root || !root["init"]) return "";
+  if (!root["init"].IsScalar())
+    throw core::ConfigError(file.string(), "init", "", "is not a folder name");
+  return root["init"].Scalar();
 }
 
 std::string LamFolder::codebook() const {

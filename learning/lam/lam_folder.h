@@ -49,4 +49,8 @@ LabelledPairs LabelDatasets(LamFolder& lam, const std::vector<std::string>& file
 // The window a folder was trained with; the defaults when it has no train_config.yaml.
 FramePairParams ReadPairParams(const std::string& dir);
 
+// The folder a stage 2 started from (train_config.yaml's `init`, an absolute path); empty for a
+// stage 1 or a folder written before the key existed.
+std::string ReadInitFolder(const std::string& dir);
+
 }  // namespace anyact::learning::lam

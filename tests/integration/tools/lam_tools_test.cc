@@ -200,6 +200,21 @@ TEST_F(LamToolsTest, ProbeComparesFoldersOnTheSameData) {
   EXPECT_NE(log.find("| model | tokens | arm7 R^2 |\n", summary), std::string::npos) << log;
   EXPECT_NE(log.find("/probe2f | TC (stage 2) |", summary), std::string::npos) << log;
   EXPECT_NE(log.find("| - | o_t alone (reference) |", summary), std::string::npos) << log;
+
+  // lam curves: the stage 2 is drawn after its stage 1's 6 steps, the Genie run from 0.
+  const std::string png = dir_ + "/curves.png";
+  ASSERT_EQ(Run({"lam", "curves", "--lam", dir_ + "/probe1", dir_ + "/probe_genie",
+                 dir_ + "/probe2f", "--out", png}),
+            0)
+      << Slurp(last_log_);
+  const std::string curves = Slurp(last_log_);
+  EXPECT_NE(curves.find("/probe_genie | 1 | 6 | "), std::string::npos) << curves;
+  EXPECT_NE(curves.find("/probe2f | 2 | 12 (after 6) | "), std::string::npos) << curves;
+  EXPECT_GT(std::filesystem::file_size(png), 1000u);
+  // A folder without losses.csv is an error naming the file, not a crash.
+  std::filesystem::create_directories(dir_ + "/empty_run");
+  EXPECT_EQ(Run({"lam", "curves", "--lam", dir_ + "/empty_run", "--out", png}), 1);
+  EXPECT_NE(Slurp(last_log_).find("empty_run/losses.csv"), std::string::npos) << Slurp(last_log_);
 }
 
 TEST_F(LamToolsTest, BadInputIsAConfigErrorNamingTheKey) {

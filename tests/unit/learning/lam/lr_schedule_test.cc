@@ -20,8 +20,8 @@ TEST(LrScheduleTest, WarmsUpLinearlyThenHoldsWhenConstant) {
 
 TEST(LrScheduleTest, CosineFallsMonotonicallyToItsFloorAndStaysThere) {
   const LrSchedule s{.base = 1e-3, .warmup = 100, .total = 1100, .kind = LrSchedule::kCosine};
-  EXPECT_DOUBLE_EQ(s.At(50), 5e-4);      // warm-up as in constant
-  EXPECT_DOUBLE_EQ(s.At(100), 1e-3);     // the peak
+  EXPECT_DOUBLE_EQ(s.At(50), 5e-4);       // warm-up as in constant
+  EXPECT_DOUBLE_EQ(s.At(100), 1e-3);      // the peak
   EXPECT_NEAR(s.At(600), 5.5e-4, 1e-12);  // half way: the mean of base and floor
   EXPECT_NEAR(s.At(1100), 1e-4, 1e-12);   // the floor, final_fraction 0.1
   EXPECT_NEAR(s.At(3000), 1e-4, 1e-12);
