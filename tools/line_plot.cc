@@ -27,6 +27,17 @@ std::string Tick(double v) {
   return a >= 1e6 || a < 1e-2 ? fmt::format("{:.0e}", v) : fmt::format("{:.3g}", v);
 }
 
+// Round positions (1, 2 or 5 times a power of ten apart) for about `n` ticks over [lo, hi].
+std::vector<double> NiceTicks(double lo, double hi, int n) {
+  const double raw = (hi - lo) / std::max(n, 1);
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  const double step = raw / p < 1.5 ? p : raw / p < 3.5 ? 2 * p : raw / p < 7.5 ? 5 * p : 10 * p;
+  std::vector<double> ticks;
+  for (double k = std::ceil(lo / step); k * step <= hi + 1e-9 * step; ++k)
+    ticks.push_back(k * step);
+  return ticks;
+}
+
 void DrawText(cv::Mat& img, const std::string& s, cv::Point at, cv::Scalar colour = {40, 40, 40}) {
   cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, kFont, colour, 1, cv::LINE_AA);
 }
@@ -53,10 +64,13 @@ void DrawPanel(cv::Mat& img, const Panel& p, int top, int width, int height) {
   auto px = [&](double x) { return x0 + static_cast<int>((x - xmin) / (xmax - xmin) * (x1 - x0)); };
   auto py = [&](double y) { return y1 - static_cast<int>((y - ymin) / (ymax - ymin) * (y1 - y0)); };
   for (int i = 0; i <= 4; ++i) {
-    const double fy = ymin + (ymax - ymin) * i / 4.0, fx = xmin + (xmax - xmin) * i / 4.0;
+    const double fy = ymin + (ymax - ymin) * i / 4.0;
     cv::line(img, {x0, py(fy)}, {x1, py(fy)}, {225, 225, 225});
     DrawText(img, Tick(p.log_y ? std::pow(10.0, fy) : fy), {4, py(fy) + 4});
-    // Centred under its grid line, but inside the image (the last one used to be cut off).
+  }
+  for (const double fx : NiceTicks(xmin, xmax, 5)) {
+    cv::line(img, {px(fx), y1}, {px(fx), y1 + 4}, {160, 160, 160});
+    // Centred under its tick, but inside the image (the last one used to be cut off).
     const std::string label = Tick(fx);
     const int w = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, kFont, 1, nullptr).width;
     DrawText(img, label, {std::clamp(px(fx) - w / 2, 0, img.cols - w - 2), y1 + 16});
