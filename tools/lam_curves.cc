@@ -45,9 +45,12 @@ Run ReadRun(const std::string& dir) {
   if (r.name.empty()) r.name = fs::path(dir).lexically_normal().parent_path().filename().string();
   r.stage2 = std::any_of(c[4].begin(), c[4].end(), [](double v) { return v > 0; });
   const std::string init = learning::lam::ReadInitFolder(dir);
-  if (!init.empty()) {
+  if (!init.empty() && fs::exists(fs::path(init) / "losses.csv")) {
     const auto steps = Columns(init, {"step"})[0];
     if (!steps.empty()) r.offset = steps.back();
+  } else if (!init.empty()) {
+    std::fprintf(stderr, "lam curves: %s started from %s, which has no losses.csv; drawn from 0\n",
+                 dir.c_str(), init.c_str());
   }
   for (size_t i = 0; i < c[0].size(); ++i) {
     r.step.push_back(r.offset + c[0][i]);

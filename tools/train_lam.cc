@@ -242,9 +242,9 @@ int Run(TrainLamOptions o) {
   const LatentActionModel& earlier = resuming ? resumed : stage1;
   if (earlier) AdoptSizes(earlier->options(), &o);
   // A resumed stage 2 keeps the init its first run recorded (`lam curves` chains the two).
-  const std::string init_folder = resuming         ? ReadInitFolder(out.string())
-                                  : o.init.empty() ? std::string()
-                                                   : fs::absolute(init).lexically_normal().string();
+  const std::string init_folder = resuming       ? ReadInitFolder(out.string())
+                                  : o.stage != 2 ? std::string()
+                                                 : fs::absolute(init).lexically_normal().string();
   WriteConfig(o, init_folder, out / "train_config.yaml");
   const bool pixels = earlier ? earlier->options().target_dim > 0 : o.target == "pixels";
 
