@@ -45,7 +45,7 @@ int Run(const LabelOptions& o) {
   lam::LatentLabeler labeler(lam::LoadLamFolder(o.lam));
   const lam::LamOptions& mo = labeler.lam().model->options();
   core::LogInfo("labelling with the {} codebook of {} ({} tokens of {} codes per step)",
-                labeler.lam().codebook(), o.lam, mo.num_queries, mo.num_codes);
+                labeler.lam().codebook(), o.lam, mo.LabelQueries(), mo.LabelCodes());
   std::map<std::pair<std::string, std::string>, CodeStats> stats;  // (file, embodiment)
   for (const std::string& file : o.data) {
     // Every demo is labelled before the file is opened for writing: a failure leaves it as it was.

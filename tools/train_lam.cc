@@ -51,6 +51,7 @@ struct TrainLamOptions {
   double window_s = 1.0, nav_rate_hz = 1.0;
   int stride = 1;
   int64_t model_dim = 128, blocks = 4, heads = 4, queries = 4, codes = 16, code_dim = 32;
+  int64_t tc_queries = 0, tc_codes = 0;  // stage 2's new codebook; 0: stage 1's sizes
   int64_t dead_after = 50, max_words = 24;
   int64_t log_every = 20, checkpoint_every = 200;
   bool resume = false;
@@ -89,6 +90,12 @@ void Validate(const TrainLamOptions& o) {
   if (o.tc_init == "fresh" && (o.stage != 2 || o.ti_encoder == "shared"))
     throw core::ConfigError(src, "--tc-init", o.tc_init,
                             "is a stage-2 choice with --ti-encoder frozen");
+  for (const auto& [key, v] :
+       {std::pair{"--tc-queries", o.tc_queries}, {"--tc-codes", o.tc_codes}}) {
+    if (v < 0) throw core::ConfigError(src, key, std::to_string(v), "must be >= 0");
+    if (v > 0 && o.stage != 2)
+      throw core::ConfigError(src, key, std::to_string(v), "is a stage-2 size");
+  }
   if (o.variant == "genie" && o.stage == 2)
     throw core::ConfigError(src, "--variant", o.variant, "the Genie-style model has one stage");
   if (o.stage == 2 && !o.backbone.empty())
@@ -116,6 +123,15 @@ void AdoptSizes(const LamOptions& m, TrainLamOptions* o) {
                               "the model it continues has " + std::to_string(m.*f.model));
     }
     o->*f.value = m.*f.model;
+  }
+  if (m.stage != 2) return;  // a new stage 2 takes its TC sizes from the flags
+  for (const auto& [flag, value, has] : {std::tuple{"--tc-queries", &o->tc_queries, m.TcQueries()},
+                                         {"--tc-codes", &o->tc_codes, m.TcCodes()}}) {
+    if (*value > 0 && *value != has) {
+      throw core::ConfigError("train lam", flag, std::to_string(*value),
+                              "the model it continues has " + std::to_string(has));
+    }
+    *value = has;
   }
 }
 
@@ -189,8 +205,12 @@ void WriteConfig(const TrainLamOptions& o, const std::string& init, const fs::pa
       << "\nstride: " << o.stride << "\nsteps: " << o.steps << "\nbatch: " << o.batch
       << "\nlr: " << o.lr << "\nlr_schedule: " << o.lr_schedule << "\nwarmup: " << o.warmup
       << "\nseed: " << o.seed << "\nmodel_dim: " << o.model_dim << "\nblocks: " << o.blocks
-      << "\nheads: " << o.heads << "\nqueries: " << o.queries << "\ncodes: " << o.codes
-      << "\nti_encoder: "
+      << "\nheads: " << o.heads << "\nqueries: " << o.queries << "\ncodes: " << o.codes;
+  if (o.stage == 2) {
+    out << "\ntc_queries: " << (o.tc_queries > 0 ? o.tc_queries : o.queries)
+        << "\ntc_codes: " << (o.tc_codes > 0 ? o.tc_codes : o.codes);
+  }
+  out << "\nti_encoder: "
       << (o.stage != 2           ? "none"
           : o.ti_encoder.empty() ? "frozen"
                                  : o.ti_encoder)
@@ -300,7 +320,8 @@ int Run(TrainLamOptions o) {
   if (resuming) {
     model = resumed;
   } else if (o.stage == 2) {
-    model = MakeStage2(stage1, o.ti_encoder != "shared", o.tc_init == "fresh");
+    model = MakeStage2(stage1, o.ti_encoder != "shared", o.tc_init == "fresh", o.tc_queries,
+                       o.tc_codes);
   } else {
     LamOptions lo;
     lo.language = language;
@@ -362,7 +383,7 @@ int Run(TrainLamOptions o) {
     PlotLosses(out);
   };
   model->train();
-  CodeUsage ti(mo.num_codes), tc(mo.num_codes);
+  CodeUsage ti(mo.num_codes), tc(mo.TcCodes());
   double sum[4] = {0, 0, 0, 0};
   int64_t window = 0;
   const auto start = std::chrono::steady_clock::now();
@@ -391,7 +412,7 @@ int Run(TrainLamOptions o) {
       sum[0] += res.loss.item<double>(), sum[1] += res.recon_loss.item<double>();
       sum[2] += res.ti.loss.item<double>(), sum[3] += res.tc ? res.tc->loss.item<double>() : 0;
       ti.Merge(UsageOf(res.ti.indices, mo.num_codes));
-      if (res.tc) tc.Merge(UsageOf(res.tc->indices, mo.num_codes));
+      if (res.tc) tc.Merge(UsageOf(res.tc->indices, mo.TcCodes()));
       ++window;
       if (step % o.log_every == 0 || step == o.steps) {
         const auto now = std::chrono::steady_clock::now();
@@ -401,7 +422,7 @@ int Run(TrainLamOptions o) {
             << sum[3] / w << ',' << ti.Perplexity() << ',' << ti.InUse() << ',' << tc.Perplexity()
             << ',' << tc.InUse() << ',' << lr << ',' << w / secs << '\n';
         csv.flush();
-        ti = CodeUsage(mo.num_codes), tc = CodeUsage(mo.num_codes);
+        ti = CodeUsage(mo.num_codes), tc = CodeUsage(mo.TcCodes());
         std::fill(std::begin(sum), std::end(sum), 0.0);
         window = 0;
         window_start = now;
@@ -419,7 +440,7 @@ int Run(TrainLamOptions o) {
   const PairLabels labels = LabelPairs(model, data, words);
   const CodeUsage all_ti = UsageOf(labels.ti, mo.num_codes);
   const CodeUsage all_tc =
-      labels.tc.defined() ? UsageOf(labels.tc, mo.num_codes) : CodeUsage(mo.num_codes);
+      labels.tc.defined() ? UsageOf(labels.tc, mo.TcCodes()) : CodeUsage(mo.TcCodes());
   const double rate = static_cast<double>(step - first_step) / std::max(wall, 1e-9);
   std::printf(
       "\n| stage | steps | wall s | steps/s | parameters | trainable | recon MSE | copy-o_t MSE | "
@@ -488,6 +509,10 @@ void RegisterTrainLam(CLI::App& app) {
   sub->add_option("--heads", o->heads, "attention heads")->capture_default_str();
   sub->add_option("--queries", o->queries, "action tokens per codebook")->capture_default_str();
   sub->add_option("--codes", o->codes, "codes per codebook")->capture_default_str();
+  sub->add_option("--tc-queries", o->tc_queries,
+                  "stage 2: task-centric tokens (default: as many as stage 1's)");
+  sub->add_option("--tc-codes", o->tc_codes,
+                  "stage 2: task-centric codes (default: as many as stage 1's)");
   sub->add_option("--dead-after", o->dead_after, "idle batches before a code restarts")
       ->capture_default_str();
   sub->add_option("--log-every", o->log_every, "steps per CSV row")->capture_default_str();

@@ -1,5 +1,6 @@
 #include "learning/lam/latent_action_model.h"
 
+#include <algorithm>
 #include <string>
 
 #include "core/error.h"
@@ -45,7 +46,9 @@ torch::Tensor PackOptions(const LamOptions& o) {
                                            double(o.target_dim),
                                            o.residual ? 1.0 : 0.0,
                                            o.difference_input ? 1.0 : 0.0,
-                                           o.frozen_ti_encoder ? 1.0 : 0.0},
+                                           o.frozen_ti_encoder ? 1.0 : 0.0,
+                                           double(o.tc_queries),
+                                           double(o.tc_codes)},
                        torch::kDouble);
 }
 
@@ -63,6 +66,8 @@ LamOptions UnpackOptions(const torch::Tensor& t) {
   o.residual = t.numel() > 19 && v(19) != 0;           // and from before the residual decoder
   o.difference_input = t.numel() > 20 && v(20) != 0;   // and from before the difference input
   o.frozen_ti_encoder = t.numel() > 21 && v(21) != 0;  // and from before the frozen TI encoder
+  o.tc_queries = t.numel() > 22 ? n(22) : 0;           // and from before the stage-2 sizes
+  o.tc_codes = t.numel() > 23 ? n(23) : 0;
   return o;
 }
 
@@ -81,6 +86,11 @@ void LamOptions::Validate() const {
   if (encoder_blocks < 1) bad("encoder_blocks", encoder_blocks, "must be >= 1");
   if (decoder_blocks < 1) bad("decoder_blocks", decoder_blocks, "must be >= 1");
   if (num_queries < 1) bad("num_queries", num_queries, "must be >= 1");
+  if (tc_queries < 0) bad("tc_queries", tc_queries, "must be >= 0 (0: num_queries)");
+  if (tc_codes < 0) bad("tc_codes", tc_codes, "must be >= 0 (0: num_codes)");
+  if (stage == 1 && (tc_queries > 0 || tc_codes > 0))
+    bad(tc_queries > 0 ? "tc_queries" : "tc_codes", std::max(tc_queries, tc_codes),
+        "is a stage-2 size");
   if (code_dim < 1) bad("code_dim", code_dim, "must be >= 1");
   if (!(dropout >= 0 && dropout < 1)) bad("dropout", dropout, "must be in [0, 1)");
   if (frozen_ti_encoder && (stage != 2 || !language))
@@ -92,6 +102,7 @@ void LamOptions::Validate() const {
   }
   if (target_dim < 0) bad("target_dim", target_dim, "must be >= 0 (0: feature targets)");
   VectorQuantizerOptions{num_codes, code_dim, commitment, dead_after_batches}.Validate();
+  VectorQuantizerOptions{TcCodes(), code_dim, commitment, dead_after_batches}.Validate();
 }
 
 LatentActionModelImpl::LatentActionModelImpl(const LamOptions& options, bool tokens_only)
@@ -100,6 +111,7 @@ LatentActionModelImpl::LatentActionModelImpl(const LamOptions& options, bool tok
   const LamOptions& o = options_;
   const int64_t e = o.model_dim, n = o.num_queries;
   const VectorQuantizerOptions vq{o.num_codes, o.code_dim, o.commitment, o.dead_after_batches};
+  const VectorQuantizerOptions vq_tc{o.TcCodes(), o.code_dim, o.commitment, o.dead_after_batches};
   enc_in_ = register_module("enc_in", torch::nn::Linear(o.feature_dim, e));
   enc_pos_ = register_parameter("enc_pos", SmallRandom({o.num_patches, e}));
   frame_emb_ = register_parameter("frame_emb", SmallRandom({2, e}));
@@ -110,7 +122,7 @@ LatentActionModelImpl::LatentActionModelImpl(const LamOptions& options, bool tok
   enc_norm_ = register_module("enc_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({e})));
   if (o.frozen_ti_encoder) {
     LamOptions s1 = o;
-    s1.stage = 1, s1.frozen_ti_encoder = false;
+    s1.stage = 1, s1.frozen_ti_encoder = false, s1.tc_queries = s1.tc_codes = 0;
     stage1_ = register_module("stage1", std::make_shared<LatentActionModelImpl>(s1, true));
   } else {
     pre_ti_ = register_module("pre_ti", torch::nn::Linear(e, o.code_dim));
@@ -124,10 +136,10 @@ LatentActionModelImpl::LatentActionModelImpl(const LamOptions& options, bool tok
   };
   post_ti_ = part("post_ti", torch::nn::Linear(o.code_dim, e));
   if (o.stage == 2) {
-    queries_tc_ = register_parameter("queries_tc", SmallRandom({n, e}));
+    queries_tc_ = register_parameter("queries_tc", SmallRandom({o.TcQueries(), e}));
     pre_tc_ = register_module("pre_tc", torch::nn::Linear(e, o.code_dim));
     post_tc_ = register_module("post_tc", torch::nn::Linear(o.code_dim, e));
-    vq_tc_ = register_module("vq_tc", VectorQuantizer(vq));
+    vq_tc_ = register_module("vq_tc", VectorQuantizer(vq_tc));
   }
   if (o.UsesLanguage()) {
     text_ =
@@ -137,7 +149,7 @@ LatentActionModelImpl::LatentActionModelImpl(const LamOptions& options, bool tok
   }
   dec_in_ = part("dec_in", torch::nn::Linear(o.feature_dim, e));
   dec_pos_ = SmallRandom({o.num_patches, e});
-  dec_action_pos_ = SmallRandom({2 * n, e});
+  dec_action_pos_ = SmallRandom({n + o.TcQueries(), e});
   dec_layers_ = part("dec_layers", torch::nn::ModuleList());
   for (int64_t i = 0; i < o.decoder_blocks; ++i) dec_layers_->push_back(MakeLayer(Blocks(o)));
   dec_norm_ = part("dec_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({e})));
@@ -249,7 +261,7 @@ LamOutput LatentActionModelImpl::forward(const torch::Tensor& o_t, const torch::
     const torch::Tensor a = Encode(o_t, o_tk, queries, text, text_mask);
     const int64_t n = o.num_queries;
     out.ti = vq_ti_->forward(pre_ti_(a.slice(1, 0, n)));
-    if (queries_tc_.defined()) a_tc = a.slice(1, n, 2 * n);
+    if (queries_tc_.defined()) a_tc = a.slice(1, n, n + o.TcQueries());
   }
   torch::Tensor actions = post_ti_(out.ti.quantized);
   if (a_tc.defined()) {
@@ -279,6 +291,12 @@ void LatentActionModelImpl::CopyMatchingFrom(const LatentActionModelImpl& src) {
   torch::NoGradGuard no_grad;
   CopyTensors(src.named_parameters(), named_parameters());
   CopyTensors(src.named_buffers(), named_buffers());
+  // Other TC sizes than stage 1's change the action positions' rows: the rows both have carry.
+  const torch::Tensor &to = dec_action_pos_, &from = src.dec_action_pos_;
+  if (to.defined() && from.defined() && to.sizes() != from.sizes() && to.size(1) == from.size(1)) {
+    const int64_t rows = std::min(to.size(0), from.size(0));
+    dec_action_pos_.slice(0, 0, rows).copy_(from.slice(0, 0, rows));
+  }
   if (stage1_ && src.options().stage == 1) stage1_->CopyMatchingFrom(src);
 }
 
@@ -315,13 +333,15 @@ std::vector<torch::Tensor> LatentActionModelImpl::TrainableParameters() {
   return out;
 }
 
-LatentActionModel MakeStage2(const LatentActionModel& stage1, bool frozen_ti_encoder, bool fresh) {
+LatentActionModel MakeStage2(const LatentActionModel& stage1, bool frozen_ti_encoder, bool fresh,
+                             int64_t tc_queries, int64_t tc_codes) {
   if (fresh && !frozen_ti_encoder)
     throw core::ConfigError("latent action model", "fresh", "1",
                             "a fresh stage 2 needs the frozen TI encoder");
   LamOptions o = stage1->options();
   o.stage = 2;
   o.frozen_ti_encoder = frozen_ti_encoder;
+  o.tc_queries = tc_queries, o.tc_codes = tc_codes;
   LatentActionModel stage2(o);
   if (fresh)
     stage2->CopyFrozenFrom(*stage1);

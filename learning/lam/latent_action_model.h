@@ -39,7 +39,11 @@ struct LamOptions {
   int64_t decoder_blocks = 4;  // spatial layers
   int64_t num_queries = 4;     // N action tokens per codebook
   int64_t num_codes = 16;      // |C|
-  int64_t code_dim = 32;       // tokens are projected to this size for quantisation
+  // Stage 2: the task-centric codebook's queries and codes; 0 takes the stage-1 sizes above. A
+  // smaller stage-1 codebook than the task-centric one leaves stage 1 less room for the action.
+  int64_t tc_queries = 0;
+  int64_t tc_codes = 0;
+  int64_t code_dim = 32;  // tokens are projected to this size for quantisation
   double commitment = 0.25;
   int64_t dead_after_batches = 50;
   double dropout = 0.0;
@@ -69,6 +73,11 @@ struct LamOptions {
   // forward needs the instruction's word ids (stage 1 with language, or its frozen copy).
   bool ReadsWords() const { return UsesLanguage() || (stage == 2 && frozen_ti_encoder); }
   int64_t OutputDim() const { return target_dim > 0 ? target_dim : feature_dim; }
+  int64_t TcQueries() const { return tc_queries > 0 ? tc_queries : num_queries; }
+  int64_t TcCodes() const { return tc_codes > 0 ? tc_codes : num_codes; }
+  // The sizes of the codebook whose tokens label the data: task-centric in stage 2, else stage 1.
+  int64_t LabelQueries() const { return stage == 2 ? TcQueries() : num_queries; }
+  int64_t LabelCodes() const { return stage == 2 ? TcCodes() : num_codes; }
 };
 
 struct LamOutput {
@@ -138,7 +147,7 @@ class LatentActionModelImpl : public torch::nn::Module {
   torch::nn::Linear enc_text_{nullptr}, dec_text_{nullptr};
   // Decoder.
   torch::nn::Linear dec_in_{nullptr}, dec_out_{nullptr};
-  torch::Tensor dec_pos_, dec_action_pos_;  // P x E, 2N x E
+  torch::Tensor dec_pos_, dec_action_pos_;  // P x E, (N + N_tc) x E
   torch::nn::ModuleList dec_layers_{nullptr};
   torch::nn::LayerNorm dec_norm_{nullptr};
   // Stage 2 with frozen_ti_encoder: the stage-1 model whose encoder makes the TI tokens.
@@ -149,9 +158,9 @@ TORCH_MODULE(LatentActionModel);
 // A stage-2 model initialised from a trained stage-1 model, stage-1 parts frozen (with
 // frozen_ti_encoder, the stage-1 encoder and text encoder too). fresh (frozen_ti_encoder only):
 // the TC encoder and the decoder start from new weights instead of stage 1's; only the frozen
-// parts are copied.
+// parts are copied. tc_queries, tc_codes: the new codebook's sizes (0: those of stage 1).
 LatentActionModel MakeStage2(const LatentActionModel& stage1, bool frozen_ti_encoder = false,
-                             bool fresh = false);
+                             bool fresh = false, int64_t tc_queries = 0, int64_t tc_codes = 0);
 
 // Module parameters plus the options, in one file; Load throws core::RuntimeError naming path.
 void SaveLam(const LatentActionModel& model, const std::string& path);

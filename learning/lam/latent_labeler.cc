@@ -50,7 +50,7 @@ LatentLabels LatentLabeler::Label(const Demo& demo, int64_t batch) {
   const torch::Tensor tokens = torch::cat(codes).to(torch::kInt32).contiguous();
   LatentLabels l;
   l.num_tokens = static_cast<int>(tokens.size(1));
-  l.num_codes = static_cast<int>(lam_.model->options().num_codes);
+  l.num_codes = static_cast<int>(lam_.model->options().LabelCodes());
   l.k = k;
   l.model = lam_.dir + " (" + lam_.codebook() + ")";
   l.tokens.assign(tokens.data_ptr<int32_t>(), tokens.data_ptr<int32_t>() + tokens.numel());

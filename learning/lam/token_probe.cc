@@ -214,10 +214,10 @@ std::vector<ProbeRow> ProbeRows(const PairDataset& data, const PairLabels& label
   rows.push_back({!mo.language ? "genie (all change)" : "TI (stage 1)",
                   ProbeTokens(data, labels.ti, mo.num_codes, options)});
   if (labels.tc.defined()) {
-    rows.push_back({"TC (stage 2)", ProbeTokens(data, labels.tc, mo.num_codes, options)});
+    rows.push_back({"TC (stage 2)", ProbeTokens(data, labels.tc, mo.TcCodes(), options)});
     rows.push_back(
         {"TI + TC", ProbeTokens(data, torch::cat({labels.ti, labels.tc + mo.num_codes}, 1),
-                                2 * mo.num_codes, options)});
+                                mo.num_codes + mo.TcCodes(), options)});
   }
   if (references) {
     rows.push_back(

@@ -1,5 +1,6 @@
 // The latent action model at tiny sizes: shapes, stage-1 language conditioning, a stage-2 step
-// that leaves the stage-1 codebook bit-identical, learning on a toy shift, and save/load.
+// that leaves the stage-1 codebook bit-identical, stage-2 codebook sizes, learning on a toy shift,
+// and save/load.
 
 #include "learning/lam/latent_action_model.h"
 
@@ -112,6 +113,50 @@ TEST(LatentActionModelTest, StageTwoStepLeavesStageOneCodebookBitIdentical) {
   const LamOptions o = Tiny(2);
   EXPECT_EQ(frozen, o.num_codes * o.code_dim + o.num_queries * o.model_dim +
                         2 * (o.model_dim * o.code_dim) + o.code_dim + o.model_dim);
+}
+
+TEST(LatentActionModelTest, StageTwoTakesItsOwnCodebookSizes) {
+  torch::manual_seed(15);
+  LamOptions small = Tiny(1);
+  small.num_queries = 2, small.num_codes = 4;  // a stage 1 with less room than the TC codebook
+  LatentActionModel s1(small);
+  LatentActionModel s2 = MakeStage2(s1, false, false, 5, 9);
+  const LamOptions& o = s2->options();
+  EXPECT_EQ(o.TcQueries(), 5);
+  EXPECT_EQ(o.TcCodes(), 9);
+  EXPECT_EQ(o.LabelQueries(), 5);
+  EXPECT_EQ(o.LabelCodes(), 9);
+  EXPECT_EQ(s1->options().LabelCodes(), 4);
+  EXPECT_EQ(s2->vq_ti()->codebook().sizes(), (std::vector<int64_t>{4, 4}));
+  EXPECT_EQ(s2->vq_tc()->codebook().sizes(), (std::vector<int64_t>{9, 4}));
+  // The rows of the decoder's action positions that stage 1 has (2 x 2) carry over.
+  const auto pos = [](const LatentActionModel& m) {
+    return m->named_parameters()["dec_action_pos"];
+  };
+  ASSERT_EQ(pos(s2).size(0), 2 + 5);
+  EXPECT_TRUE(torch::equal(pos(s2).slice(0, 0, 4), pos(s1)));
+  const auto o_t = torch::randn({3, 9, 8}), o_tk = torch::randn({3, 9, 8});
+  LamOutput out = s2->forward(o_t, o_tk);
+  EXPECT_EQ(out.ti.indices.sizes(), (std::vector<int64_t>{3, 2}));
+  ASSERT_TRUE(out.tc.has_value());
+  EXPECT_EQ(out.tc->indices.sizes(), (std::vector<int64_t>{3, 5}));
+  EXPECT_LT(out.tc->indices.max().item<int64_t>(), 9);
+  // The sizes survive a file; a frozen-encoder stage 2 takes them too.
+  const std::string path = ::testing::TempDir() + "anyact_lam_tc_sizes.pt";
+  SaveLam(s2, path);
+  EXPECT_EQ(LoadLam(path)->options().TcQueries(), 5);
+  EXPECT_EQ(LoadLam(path)->options().TcCodes(), 9);
+  std::filesystem::remove(path);
+  LatentActionModel frozen = MakeStage2(s1, true, false, 5, 9);
+  EXPECT_EQ(frozen->forward(o_t, o_tk, Words(3)).tc->indices.sizes(), (std::vector<int64_t>{3, 5}));
+  // Stage 1 has no TC sizes.
+  small.tc_codes = 9;
+  try {
+    LatentActionModel bad(small);
+    FAIL();
+  } catch (const core::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("tc_codes=9"), std::string::npos) << e.what();
+  }
 }
 
 TEST(LatentActionModelTest, FrozenStageOneEncoderKeepsTheStageOneTokens) {
