@@ -21,7 +21,8 @@ using namespace anyact::learning::lam;
 struct LamProbeOptions {
   std::vector<std::string> lams, data;
   int stride = 1, threads = 2;
-  int folds = 1;  // held-out folds averaged (1 in 5 episodes held out in each)
+  int folds = 1;      // held-out folds averaged (1 in 5 episodes held out in each)
+  bool dims = false;  // a table of each action dimension's R^2 too
 };
 
 // What the reference probes read: each episode's pair interval and backbone features. Folders
@@ -79,6 +80,10 @@ int Run(const LamProbeOptions& o) {
   std::stable_partition(summary.begin(), summary.end(),
                         [](const auto& mr) { return !mr.first.starts_with("-"); });
   std::printf("\n## All models, held-out score per embodiment\n%s", ProbeSummary(summary).c_str());
+  if (o.dims) {
+    std::printf("\n## Per action dimension: held-out R^2 (share of the variance)\n%s",
+                DimensionTable(summary).c_str());
+  }
   return 0;
 }
 
@@ -99,6 +104,8 @@ void RegisterLamProbe(CLI::App* lam) {
   sub->add_option("--folds", o->folds,
                   "cross-validate: average the held-out scores of this many folds (1-5)")
       ->capture_default_str();
+  sub->add_flag("--dims", o->dims,
+                "also a table of each action dimension's R^2 and share of the variance");
   SetAction(sub, [o] { return Run(*o); });
 }
 

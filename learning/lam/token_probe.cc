@@ -126,12 +126,16 @@ std::vector<ProbeResult> ProbeInputs(const PairDataset& data, const torch::Tenso
         ProbeResult& s = it->second.first;
         s.train_pairs += r.train_pairs, s.test_pairs += r.test_pairs;
         s.score += r.score, s.baseline += r.baseline;
+        for (size_t d = 0; d < s.dim_scores.size() && d < r.dim_scores.size(); ++d)
+          s.dim_scores[d] += r.dim_scores[d], s.dim_shares[d] += r.dim_shares[d];
         ++it->second.second;
       }
     }
     std::vector<ProbeResult> results;
     for (auto& [name, sn] : sum) {
       sn.first.score /= sn.second, sn.first.baseline /= sn.second;
+      for (double& v : sn.first.dim_scores) v /= sn.second;
+      for (double& v : sn.first.dim_shares) v /= sn.second;
       results.push_back(sn.first);
     }
     return results;
@@ -184,9 +188,15 @@ std::vector<ProbeResult> ProbeInputs(const PairDataset& data, const torch::Tenso
       // Variance-weighted R^2 (1 - total squared error / total variance over the dimensions):
       // a plain mean over dimensions lets near-constant ones (an arm's roll and pitch, which the
       // expert holds at 0) swamp the ones that move, whatever the tokens carry.
-      const double err = (xte.matmul(w) - yte).pow(2).sum().item<double>();
-      const double var = (yte - yte.mean(0)).pow(2).sum().item<double>();
+      const torch::Tensor err_d = (xte.matmul(w) - yte).pow(2).sum(0);
+      const torch::Tensor var_d = (yte - yte.mean(0)).pow(2).sum(0);
+      const double err = err_d.sum().item<double>(), var = var_d.sum().item<double>();
       res.score = var > 1e-9 ? 1 - err / var : 0.0;
+      for (int64_t d = 0; d < yte.size(1); ++d) {
+        const double v = var_d[d].item<double>();
+        res.dim_scores.push_back(v > 1e-12 ? 1 - err_d[d].item<double>() / v : 0.0);
+        res.dim_shares.push_back(var > 1e-9 ? v / var : 0.0);
+      }
     }
     results.push_back(res);
   }
@@ -270,6 +280,28 @@ std::string ProbeSummary(const std::vector<std::pair<std::string, ProbeRow>>& ro
       table += it == row.results.end() ? " - |" : fmt::format(" {:.3f} |", it->score);
     }
     table += "\n";
+  }
+  return table;
+}
+
+std::string DimensionTable(const std::vector<std::pair<std::string, ProbeRow>>& rows) {
+  size_t dims = 0;
+  for (const auto& [model, row] : rows)
+    for (const ProbeResult& r : row.results) dims = std::max(dims, r.dim_scores.size());
+  std::string table = "\n| model | tokens | embodiment |", rule = "|---|---|---|";
+  for (size_t d = 0; d < dims; ++d) table += fmt::format(" a{} R^2 (share) |", d), rule += "---|";
+  table += "\n" + rule + "\n";
+  for (const auto& [model, row] : rows) {
+    for (const ProbeResult& r : row.results) {
+      if (r.discrete || r.dim_scores.empty()) continue;
+      table += fmt::format("| {} | {} | {} |", model, row.tokens, r.embodiment);
+      for (size_t d = 0; d < dims; ++d) {
+        table += d < r.dim_scores.size()
+                     ? fmt::format(" {:.3f} ({:.2f}) |", r.dim_scores[d], r.dim_shares[d])
+                     : std::string(" - |");
+      }
+      table += "\n";
+    }
   }
   return table;
 }

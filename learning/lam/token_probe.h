@@ -40,6 +40,9 @@ struct ProbeResult {
   int64_t train_pairs = 0, test_pairs = 0;
   double score = 0;     // held-out accuracy (discrete) or variance-weighted R^2
   double baseline = 0;  // majority class share (discrete) or 0 (R^2 of the mean)
+  // Continuous actions: each dimension's held-out R^2 and its share of the held-out variance;
+  // score is their share-weighted sum, so these say which dimensions it comes from.
+  std::vector<double> dim_scores, dim_shares;
 };
 
 struct ProbeOptions {
@@ -91,6 +94,10 @@ std::string ProbeTable(const PairDataset& data, const PairLabels& labels, const 
 // One line per (model, token set) and one column per embodiment: the scores side by side, as
 // the paper's claim compares them. rows: (model name, row) pairs.
 std::string ProbeSummary(const std::vector<std::pair<std::string, ProbeRow>>& rows);
+
+// One line per (model, token set, continuous embodiment): each action dimension's R^2 with its
+// share of the variance in brackets. rows: as for ProbeSummary.
+std::string DimensionTable(const std::vector<std::pair<std::string, ProbeRow>>& rows);
 
 // The probe on any pairs x F design matrix (rows in pair order, a bias column included).
 std::vector<ProbeResult> ProbeInputs(const PairDataset& data, const torch::Tensor& inputs,

@@ -1,10 +1,11 @@
 // The token probe: tokens that encode the action score 1 on held-out episodes, constant tokens
-// score the majority baseline; continuous actions get R^2.
+// score the majority baseline; continuous actions get R^2, in all and per action dimension.
 
 #include "learning/lam/token_probe.h"
 
 #include <filesystem>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "core/error.h"
@@ -83,6 +84,60 @@ TEST(TokenProbeTest, ActionTokensScoreOneConstantTokensScoreTheBaseline) {
       EXPECT_LT(r.score, 0.05);  // the mean's R^2 is about 0
     }
   }
+  std::filesystem::remove(path);
+}
+
+TEST(TokenProbeTest, DimensionScoresSayWhichActionDimensionTheScoreComesFrom) {
+  const std::string path = ::testing::TempDir() + "anyact_probe_dims.hdf5";
+  {
+    auto w = DatasetWriter::Create(path);
+    for (int i = 0; i < 10; ++i) {
+      Demo d = MakeDemo("arm6", 2, 21, i);  // k = 2
+      d.action_dim = 2;
+      d.actions.clear();
+      for (int t = 0; t < d.num_steps; ++t) {
+        d.actions.push_back(static_cast<float>((t * 7 + i) % 4));  // the tokens carry this one
+        d.actions.push_back(static_cast<float>((t * 13 + i * 5) % 11) / 3.0f);  // not this one
+      }
+      w.Write(d);
+    }
+  }
+  const PairDataset data = PairDataset::Load({path}, FramePairParams{}, 4);
+  auto tokens = torch::zeros({data.num_pairs(), 1}, torch::kInt64);
+  for (int64_t p = 0; p < data.num_pairs(); ++p) {
+    const LamEpisode& e = data.episodes()[data.EpisodeOf(p)];
+    const FramePair f = data.FramesOf(p);
+    tokens[p][0] = static_cast<int64_t>(
+        e.actions.slice(0, f.first, f.second).select(1, 0).sum().item<float>());
+  }
+  const auto one = ProbeTokens(data, tokens, 8);
+  ASSERT_EQ(one.size(), 1u);
+  const ProbeResult& r = one[0];
+  ASSERT_EQ(r.dim_scores.size(), 2u);
+  ASSERT_EQ(r.dim_shares.size(), 2u);
+  EXPECT_GT(r.dim_scores[0], 0.99);
+  EXPECT_LT(r.dim_scores[1], 0.2);
+  EXPECT_NEAR(r.dim_shares[0] + r.dim_shares[1], 1.0, 1e-9);
+  // The score is the share-weighted sum of the dimensions' R^2.
+  EXPECT_NEAR(r.score, r.dim_shares[0] * r.dim_scores[0] + r.dim_shares[1] * r.dim_scores[1], 1e-9);
+  ProbeOptions cv;
+  cv.folds = 5;
+  const ProbeResult all = ProbeTokens(data, tokens, 8, cv)[0];
+  double mean0 = 0;
+  for (int f = 0; f < 5; ++f) {
+    ProbeOptions fold;
+    fold.fold = f;
+    mean0 += ProbeTokens(data, tokens, 8, fold)[0].dim_scores[0] / 5;
+  }
+  EXPECT_NEAR(all.dim_scores[0], mean0, 1e-12);  // folds average per dimension
+  const std::string table = DimensionTable({{"s2", {"TC (stage 2)", {r}}}});
+  EXPECT_NE(table.find("| model | tokens | embodiment | a0 R^2 (share) | a1 R^2 (share) |"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find(fmt::format("| s2 | TC (stage 2) | arm6 | {:.3f} ({:.2f}) |",
+                                   r.dim_scores[0], r.dim_shares[0])),
+            std::string::npos)
+      << table;
   std::filesystem::remove(path);
 }
 
