@@ -125,7 +125,7 @@ std::vector<ProbeResult> ProbeInputs(const PairDataset& data, const torch::Tenso
         if (added) continue;
         ProbeResult& s = it->second.first;
         s.train_pairs += r.train_pairs, s.test_pairs += r.test_pairs;
-        s.score += r.score, s.baseline += r.baseline;
+        s.score += r.score, s.baseline += r.baseline, s.motion_score += r.motion_score;
         for (size_t d = 0; d < s.dim_scores.size() && d < r.dim_scores.size(); ++d)
           s.dim_scores[d] += r.dim_scores[d], s.dim_shares[d] += r.dim_shares[d];
         ++it->second.second;
@@ -134,6 +134,7 @@ std::vector<ProbeResult> ProbeInputs(const PairDataset& data, const torch::Tenso
     std::vector<ProbeResult> results;
     for (auto& [name, sn] : sum) {
       sn.first.score /= sn.second, sn.first.baseline /= sn.second;
+      sn.first.motion_score /= sn.second;
       for (double& v : sn.first.dim_scores) v /= sn.second;
       for (double& v : sn.first.dim_shares) v /= sn.second;
       results.push_back(sn.first);
@@ -147,8 +148,15 @@ std::vector<ProbeResult> ProbeInputs(const PairDataset& data, const torch::Tenso
     std::vector<int64_t> train, test;
     std::vector<torch::Tensor> train_y, test_y;
     bool discrete = false;
+    torch::Tensor binary;  // per action dimension: -1 or +1 at every step of every episode
   };
   std::map<std::string, Rows> by_embodiment;
+  for (const LamEpisode& e : data.episodes()) {
+    if (!e.actions.defined() || e.discrete) continue;
+    const torch::Tensor b = ((e.actions.abs() - 1).abs() < 1e-6).all(0);
+    torch::Tensor& all = by_embodiment[e.embodiment].binary;
+    all = all.defined() ? all.logical_and(b) : b;
+  }
   for (int64_t p = 0; p < data.num_pairs(); ++p) {
     const int ei = data.EpisodeOf(p);
     const LamEpisode& e = data.episodes()[ei];
@@ -197,6 +205,12 @@ std::vector<ProbeResult> ProbeInputs(const PairDataset& data, const torch::Tenso
         res.dim_scores.push_back(v > 1e-12 ? 1 - err_d[d].item<double>() / v : 0.0);
         res.dim_shares.push_back(var > 1e-9 ? v / var : 0.0);
       }
+      const torch::Tensor motion = r.binary.logical_not();
+      if (r.binary.any().item<bool>() && motion.any().item<bool>()) {
+        const double v = var_d.masked_select(motion).sum().item<double>();
+        res.has_binary = true;
+        res.motion_score = v > 1e-12 ? 1 - err_d.masked_select(motion).sum().item<double>() / v : 0;
+      }
     }
     results.push_back(res);
   }
@@ -239,12 +253,13 @@ std::vector<ProbeRow> ProbeRows(const PairDataset& data, const PairLabels& label
 
 std::string ProbeTable(const std::vector<ProbeRow>& rows) {
   std::string table =
-      "\n| tokens | embodiment | probe | held-out score | baseline | train / test pairs |\n"
-      "|---|---|---|---|---|---|\n";
+      "\n| tokens | embodiment | probe | held-out score | motion R^2 | baseline | train / test "
+      "pairs |\n|---|---|---|---|---|---|---|\n";
   for (const ProbeRow& row : rows) {
     for (const ProbeResult& r : row.results) {
-      table += fmt::format("| {} | {} | {} | {:.3f} | {:.3f} | {} / {} |\n", row.tokens,
-                           r.embodiment, r.discrete ? "accuracy" : "R^2", r.score, r.baseline,
+      table += fmt::format("| {} | {} | {} | {:.3f} | {} | {:.3f} | {} / {} |\n", row.tokens,
+                           r.embodiment, r.discrete ? "accuracy" : "R^2", r.score,
+                           r.has_binary ? fmt::format("{:.3f}", r.motion_score) : "-", r.baseline,
                            r.train_pairs, r.test_pairs);
     }
   }
@@ -262,14 +277,18 @@ std::string ProbeSummary(const std::vector<std::pair<std::string, ProbeRow>>& ro
       if (std::find(embodiments.begin(), embodiments.end(), r.embodiment) == embodiments.end())
         embodiments.push_back(r.embodiment);
   }
+  auto any = [&](const std::string& e, bool ProbeResult::*flag) {
+    return std::any_of(rows.begin(), rows.end(), [&](const auto& mr) {
+      return std::any_of(mr.second.results.begin(), mr.second.results.end(),
+                         [&](const ProbeResult& r) { return r.embodiment == e && r.*flag; });
+    });
+  };
   std::string table = "\n| model | tokens |", rule = "|---|---|";
   for (const std::string& e : embodiments) {
-    const bool discrete = std::any_of(rows.begin(), rows.end(), [&](const auto& mr) {
-      return std::any_of(mr.second.results.begin(), mr.second.results.end(),
-                         [&](const ProbeResult& r) { return r.embodiment == e && r.discrete; });
-    });
-    table += fmt::format(" {} {} |", e, discrete ? "accuracy" : "R^2");
+    table += fmt::format(" {} {} |", e, any(e, &ProbeResult::discrete) ? "accuracy" : "R^2");
     rule += "---|";
+    if (any(e, &ProbeResult::has_binary))
+      table += fmt::format(" {} motion R^2 |", e), rule += "---|";
   }
   table += "\n" + rule + "\n";
   for (const auto& [model, row] : rows) {
@@ -277,7 +296,10 @@ std::string ProbeSummary(const std::vector<std::pair<std::string, ProbeRow>>& ro
     for (const std::string& e : embodiments) {
       const auto it = std::find_if(row.results.begin(), row.results.end(),
                                    [&](const ProbeResult& r) { return r.embodiment == e; });
-      table += it == row.results.end() ? " - |" : fmt::format(" {:.3f} |", it->score);
+      const bool found = it != row.results.end();
+      table += found ? fmt::format(" {:.3f} |", it->score) : std::string(" - |");
+      if (any(e, &ProbeResult::has_binary))
+        table += found && it->has_binary ? fmt::format(" {:.3f} |", it->motion_score) : " - |";
     }
     table += "\n";
   }

@@ -43,6 +43,11 @@ struct ProbeResult {
   // Continuous actions: each dimension's held-out R^2 and its share of the held-out variance;
   // score is their share-weighted sum, so these say which dimensions it comes from.
   std::vector<double> dim_scores, dim_shares;
+  // Continuous actions with open/close dimensions (every step -1 or +1: a gripper command):
+  // the variance-weighted R^2 of the other dimensions alone. A gripper holds most of an arm's
+  // action variance, and o_t shows whether it is closed, so score alone says little of motion.
+  bool has_binary = false;
+  double motion_score = 0;
 };
 
 struct ProbeOptions {

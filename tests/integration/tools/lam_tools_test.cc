@@ -197,7 +197,10 @@ TEST_F(LamToolsTest, ProbeComparesFoldersOnTheSameData) {
   const size_t summary = log.find("## All models");
   ASSERT_NE(summary, std::string::npos) << log;
   // The hand has no actions, so arm7 is the only column.
-  EXPECT_NE(log.find("| model | tokens | arm7 R^2 |\n", summary), std::string::npos) << log;
+  // arm7's gripper command is -1 or +1 at every step: a column of the other dimensions too.
+  EXPECT_NE(log.find("| model | tokens | arm7 R^2 | arm7 motion R^2 |\n", summary),
+            std::string::npos)
+      << log;
   EXPECT_NE(log.find("/probe2f | TC (stage 2) |", summary), std::string::npos) << log;
   EXPECT_NE(log.find("| - | o_t alone (reference) |", summary), std::string::npos) << log;
 

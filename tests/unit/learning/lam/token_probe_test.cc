@@ -93,11 +93,12 @@ TEST(TokenProbeTest, DimensionScoresSayWhichActionDimensionTheScoreComesFrom) {
     auto w = DatasetWriter::Create(path);
     for (int i = 0; i < 10; ++i) {
       Demo d = MakeDemo("arm6", 2, 21, i);  // k = 2
-      d.action_dim = 2;
+      d.action_dim = 3;
       d.actions.clear();
       for (int t = 0; t < d.num_steps; ++t) {
         d.actions.push_back(static_cast<float>((t * 7 + i) % 4));  // the tokens carry this one
         d.actions.push_back(static_cast<float>((t * 13 + i * 5) % 11) / 3.0f);  // not this one
+        d.actions.push_back((t / 5 + i) % 2 ? 1.0f : -1.0f);  // an open/close command
       }
       w.Write(d);
     }
@@ -113,13 +114,21 @@ TEST(TokenProbeTest, DimensionScoresSayWhichActionDimensionTheScoreComesFrom) {
   const auto one = ProbeTokens(data, tokens, 8);
   ASSERT_EQ(one.size(), 1u);
   const ProbeResult& r = one[0];
-  ASSERT_EQ(r.dim_scores.size(), 2u);
-  ASSERT_EQ(r.dim_shares.size(), 2u);
+  ASSERT_EQ(r.dim_scores.size(), 3u);
+  ASSERT_EQ(r.dim_shares.size(), 3u);
   EXPECT_GT(r.dim_scores[0], 0.99);
   EXPECT_LT(r.dim_scores[1], 0.2);
-  EXPECT_NEAR(r.dim_shares[0] + r.dim_shares[1], 1.0, 1e-9);
-  // The score is the share-weighted sum of the dimensions' R^2.
-  EXPECT_NEAR(r.score, r.dim_shares[0] * r.dim_scores[0] + r.dim_shares[1] * r.dim_scores[1], 1e-9);
+  EXPECT_NEAR(r.dim_shares[0] + r.dim_shares[1] + r.dim_shares[2], 1.0, 1e-9);
+  // The score is the share-weighted sum of the dimensions' R^2; the motion score leaves out the
+  // -1 / +1 dimension.
+  double sum = 0;
+  for (int d = 0; d < 3; ++d) sum += r.dim_shares[d] * r.dim_scores[d];
+  EXPECT_NEAR(r.score, sum, 1e-9);
+  ASSERT_TRUE(r.has_binary);
+  EXPECT_NEAR(r.motion_score,
+              (r.dim_shares[0] * r.dim_scores[0] + r.dim_shares[1] * r.dim_scores[1]) /
+                  (r.dim_shares[0] + r.dim_shares[1]),
+              1e-9);
   ProbeOptions cv;
   cv.folds = 5;
   const ProbeResult all = ProbeTokens(data, tokens, 8, cv)[0];
@@ -130,8 +139,14 @@ TEST(TokenProbeTest, DimensionScoresSayWhichActionDimensionTheScoreComesFrom) {
     mean0 += ProbeTokens(data, tokens, 8, fold)[0].dim_scores[0] / 5;
   }
   EXPECT_NEAR(all.dim_scores[0], mean0, 1e-12);  // folds average per dimension
+  const std::string summary = ProbeSummary({{"s2", {"TC (stage 2)", {r}}}});
+  EXPECT_NE(
+      summary.find(fmt::format("| s2 | TC (stage 2) | {:.3f} | {:.3f} |", r.score, r.motion_score)),
+      std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("| arm6 R^2 | arm6 motion R^2 |"), std::string::npos) << summary;
   const std::string table = DimensionTable({{"s2", {"TC (stage 2)", {r}}}});
-  EXPECT_NE(table.find("| model | tokens | embodiment | a0 R^2 (share) | a1 R^2 (share) |"),
+  EXPECT_NE(table.find("| model | tokens | embodiment | a0 R^2 (share) | a1 R^2 (share) | a2 R^2"),
             std::string::npos)
       << table;
   EXPECT_NE(table.find(fmt::format("| s2 | TC (stage 2) | arm6 | {:.3f} ({:.2f}) |",
