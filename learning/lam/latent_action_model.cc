@@ -87,7 +87,7 @@ void LamOptions::Validate() const {
   if (decoder_blocks < 1) bad("decoder_blocks", decoder_blocks, "must be >= 1");
   if (num_queries < 1) bad("num_queries", num_queries, "must be >= 1");
   if (tc_queries < 0) bad("tc_queries", tc_queries, "must be >= 0 (0: num_queries)");
-  if (tc_codes < 0) bad("tc_codes", tc_codes, "must be >= 0 (0: num_codes)");
+  if (tc_codes < 0 || tc_codes == 1) bad("tc_codes", tc_codes, "must be 0 (num_codes) or >= 2");
   if (stage == 1 && (tc_queries > 0 || tc_codes > 0))
     bad(tc_queries > 0 ? "tc_queries" : "tc_codes", std::max(tc_queries, tc_codes),
         "is a stage-2 size");

@@ -157,6 +157,13 @@ TEST(LatentActionModelTest, StageTwoTakesItsOwnCodebookSizes) {
   } catch (const core::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("tc_codes=9"), std::string::npos) << e.what();
   }
+  // A stage 2 with one TC code is refused by its own key, not the quantiser's.
+  try {
+    MakeStage2(s1, false, false, 4, 1);
+    FAIL();
+  } catch (const core::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("tc_codes=1"), std::string::npos) << e.what();
+  }
 }
 
 TEST(LatentActionModelTest, FrozenStageOneEncoderKeepsTheStageOneTokens) {
