@@ -124,7 +124,14 @@ void AdoptSizes(const LamOptions& m, TrainLamOptions* o) {
     }
     o->*f.value = m.*f.model;
   }
-  if (m.stage != 2) return;  // a new stage 2 takes its TC sizes from the flags
+  if (m.stage == 1) {
+    if (o->stage != 2) return;
+    // A new stage 2: its TC sizes from the flags, else stage 1's (LamOptions decides which).
+    LamOptions s2 = m;
+    s2.stage = 2, s2.tc_queries = o->tc_queries, s2.tc_codes = o->tc_codes;
+    o->tc_queries = s2.TcQueries(), o->tc_codes = s2.TcCodes();
+    return;
+  }
   for (const auto& [flag, value, has] : {std::tuple{"--tc-queries", &o->tc_queries, m.TcQueries()},
                                          {"--tc-codes", &o->tc_codes, m.TcCodes()}}) {
     if (*value > 0 && *value != has) {
@@ -207,8 +214,7 @@ void WriteConfig(const TrainLamOptions& o, const std::string& init, const fs::pa
       << "\nseed: " << o.seed << "\nmodel_dim: " << o.model_dim << "\nblocks: " << o.blocks
       << "\nheads: " << o.heads << "\nqueries: " << o.queries << "\ncodes: " << o.codes;
   if (o.stage == 2) {
-    out << "\ntc_queries: " << (o.tc_queries > 0 ? o.tc_queries : o.queries)
-        << "\ntc_codes: " << (o.tc_codes > 0 ? o.tc_codes : o.codes);
+    out << "\ntc_queries: " << o.tc_queries << "\ntc_codes: " << o.tc_codes;
   }
   out << "\nti_encoder: "
       << (o.stage != 2           ? "none"
