@@ -1,6 +1,7 @@
 // anyact datagen nav: replays the expert of each episode of a split with the camera on, and
 // writes the shared HDF5 dataset (frames, actions, instruction, embodiment). Resumable: an
-// existing file is appended to from the first episode it does not hold yet.
+// existing file is appended to from the first episode it does not hold yet. `--distractors N`
+// draws N walkers (walkers.h) into the frames: task-irrelevant motion that the actions never see.
 
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "sim_clients/planar_nav/camera.h"
 #include "sim_clients/planar_nav/episode_io.h"
 #include "sim_clients/planar_nav/house.h"
+#include "sim_clients/planar_nav/walkers.h"
 #include "tools/nav_options.h"
 #include "tools/verbs.h"
 #include "transport/messages.h"
@@ -27,27 +29,32 @@ struct DatagenNavOptions {
   std::string out;
   int limit = 0;
   int size = 128;
+  int distractors = 0;
 };
 
 // One demo: the frame before each action, and the action taken (VLN-CE's gt actions).
 learning::Demo Record(const nav::Episode& e, const nav::GroundTruth& gt, nav::World* world,
-                      const nav::Camera& camera) {
+                      const nav::Camera& camera, const nav::Walkers& walkers) {
   learning::Demo d;
   d.instruction = e.instruction;
   d.embodiment = "planar_nav";
   d.embodiment_id = msg::EmbodimentIdFromName(d.embodiment);
-  d.control_rate_hz = 5;
+  d.control_rate_hz = nav::kControlRateHz;
   d.camera = "egocentric";
   d.num_steps = static_cast<int>(gt.actions.size());
   d.height = d.width = camera.params().width;
   d.action_dim = 1;
   d.attributes = {{"episode_id", std::to_string(e.episode_id)},
                   {"trajectory_id", std::to_string(e.trajectory_id)},
-                  {"house_seed", std::to_string(e.house_seed)}};
+                  {"house_seed", std::to_string(e.house_seed)},
+                  {"distractors", std::to_string(walkers.count())}};
   world->Reset(e.start);
   nav::Frame frame;
-  for (nav::Action a : gt.actions) {
-    camera.Render(*world, world->pose(), &frame);
+  for (size_t t = 0; t < gt.actions.size(); ++t) {
+    const nav::Action a = gt.actions[t];
+    const nav::Pose pose = world->pose();
+    camera.Render(*world, pose, &frame,
+                  walkers.At(static_cast<double>(t) / nav::kControlRateHz, pose));
     d.frames.insert(d.frames.end(), frame.rgb.begin(), frame.rgb.end());
     d.actions.push_back(static_cast<float>(a));
     world->Step(a);
@@ -83,7 +90,8 @@ int Run(const DatagenNavOptions& o) {
     const nav::Episode& e = split.episodes[i];
     auto& house = houses[e.house_seed];
     if (!house) house = std::make_unique<nav::House>(e.house_seed);
-    writer.Write(Record(e, split.ground_truth.at(e.episode_id), &house->world, camera));
+    const auto walkers = nav::Walkers::ForEpisode(o.distractors, e.episode_id);
+    writer.Write(Record(e, split.ground_truth.at(e.episode_id), &house->world, camera, walkers));
     progress.Update(static_cast<int64_t>(i + 1 - first));
   }
   writer.Close();
@@ -102,6 +110,10 @@ void RegisterDatagenNav(CLI::App* datagen) {
   sub->add_option("--out", o->out, "output HDF5 file (appended to if it exists)")->required();
   sub->add_option("--limit", o->limit, "only the first N episodes (0: all)");
   sub->add_option("--size", o->size, "camera image size in pixels")->capture_default_str();
+  sub->add_option("--distractors", o->distractors,
+                  "walkers drawn beside the agent: task-irrelevant motion in the frames")
+      ->capture_default_str()
+      ->check(CLI::Range(0, nav::Walkers::kMaxCount));
   SetAction(sub, [o] { return Run(*o); });
 }
 

@@ -12,6 +12,7 @@
 #include "sim_clients/planar_nav/camera.h"
 #include "sim_clients/planar_nav/episode_io.h"
 #include "sim_clients/planar_nav/map_view.h"
+#include "sim_clients/planar_nav/walkers.h"
 #include "sim_clients/planar_nav/world.h"
 #include "tools/nav_options.h"
 #include "tools/verbs.h"
@@ -29,6 +30,7 @@ struct SimNavOptions {
   std::string actions;
   std::string render = "nav.png";
   int size = 128;
+  int distractors = 0;
 };
 
 nav::Action ParseAction(char c) {
@@ -72,18 +74,23 @@ int RunSimNav(const SimNavOptions& o) {
   nav::CameraParams cp;
   cp.width = cp.height = o.size;
   nav::Camera camera(cp);
+  // As `datagen nav --distractors` draws them for this episode (or house seed).
+  const auto walkers =
+      nav::Walkers::ForEpisode(o.distractors, episode ? episode->episode_id : o.seed);
+  int step = 0;
   const bool video = o.render.size() > 4 && o.render.substr(o.render.size() - 4) == ".mp4";
   cv::VideoWriter writer;
   std::vector<nav::Vec2> path{start.position};
   nav::Frame frame;
   cv::Mat map, view;
   auto draw = [&] {
-    camera.Render(world, world.pose(), &frame);
+    camera.Render(world, world.pose(), &frame,
+                  walkers.At(static_cast<double>(step) / nav::kControlRateHz, world.pose()));
     nav::DrawMap(plan, path, goal, world.pose(), 40, &map);
     nav::ComposeView(frame, map, &view);
     if (video) {
-      if (!writer.isOpened() &&
-          !writer.open(o.render, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 5, view.size())) {
+      if (!writer.isOpened() && !writer.open(o.render, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
+                                             nav::kControlRateHz, view.size())) {
         throw core::RuntimeError("cannot open video " + o.render);
       }
       writer.write(view);
@@ -93,6 +100,7 @@ int RunSimNav(const SimNavOptions& o) {
   int blocked = 0;
   for (nav::Action a : actions) {
     blocked += world.Step(a);
+    ++step;
     path.push_back(world.pose().position);
     if (video) draw();
   }
@@ -122,6 +130,9 @@ void RegisterSim(CLI::App& app) {
   sub->add_option("--render", o->render, "output .png (last frame) or .mp4 (every step)")
       ->capture_default_str();
   sub->add_option("--size", o->size, "camera image size in pixels")->capture_default_str();
+  sub->add_option("--distractors", o->distractors, "walkers drawn beside the agent")
+      ->capture_default_str()
+      ->check(CLI::Range(0, nav::Walkers::kMaxCount));
   SetAction(sub, [o] { return RunSimNav(*o); });
   RegisterSimArm(sim);
 }

@@ -1,5 +1,6 @@
 #include "sim_clients/planar_nav/camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -16,9 +17,24 @@ Rgb Shade(Rgb c, double distance, double facing) {
   return {f(c.r), f(c.g), f(c.b)};
 }
 
+// Where a ray from `origin` along the unit `dir` enters the pillar, as a hit; none when it misses,
+// starts inside it, or meets it beyond max_distance.
+bool HitPillar(const Pillar& p, Vec2 origin, Vec2 dir, double max_distance, RayHit* hit) {
+  const Vec2 m = origin - p.centre;
+  const double b = Dot(m, dir), c = Dot(m, m) - p.radius * p.radius;
+  const double disc = b * b - c;
+  if (c <= 0 || disc < 0) return false;
+  const double t = -b - std::sqrt(disc);
+  if (t <= 0 || t > max_distance) return false;
+  const Vec2 at = origin + dir * t - p.centre;
+  *hit = {t, p.height, p.colour, at * (1 / p.radius), -1};
+  return true;
+}
+
 }  // namespace
 
-void Camera::Render(const World& world, const Pose& pose, Frame* frame) const {
+void Camera::Render(const World& world, const Pose& pose, Frame* frame,
+                    const std::vector<Pillar>& pillars) const {
   const int w = params_.width, h = params_.height;
   frame->width = w;
   frame->height = h;
@@ -41,6 +57,15 @@ void Camera::Render(const World& world, const Pose& pose, Frame* frame) const {
     const double offset = std::atan(((w / 2.0) - (x + 0.5)) / focal);
     const double yaw = pose.yaw + offset;
     world.CastRay(pose.position, yaw, params_.max_distance, &hits);
+    if (!pillars.empty()) {
+      RayHit hit;
+      for (const Pillar& p : pillars) {
+        if (HitPillar(p, pose.position, FromAngle(yaw), params_.max_distance, &hit))
+          hits.push_back(hit);
+      }
+      std::sort(hits.begin(), hits.end(),
+                [](const RayHit& a, const RayHit& b) { return a.distance < b.distance; });
+    }
     // Floor and ceiling first, then surfaces from far to near so that nearer ones cover.
     for (int y = 0; y < h; ++y) {
       const double dy = (y + 0.5) - horizon;

@@ -1,11 +1,13 @@
 #pragma once
 // The egocentric camera: a pinhole at eye height with a 90 degree horizontal field of view,
 // rendered by casting one ray per column through the Box2D world (walls and furniture with their
-// heights, floor colour per room), with optional depth.
+// heights, floor colour per room), with optional depth. Pillars (walkers.h) that are drawn but not
+// simulated stand among the walls in depth order.
 
 #include <cstdint>
 #include <vector>
 
+#include "sim_clients/planar_nav/walkers.h"
 #include "sim_clients/planar_nav/world.h"
 
 namespace anyact::sim::nav {
@@ -28,7 +30,8 @@ struct Frame {
 class Camera {
  public:
   explicit Camera(const CameraParams& params = {}) : params_(params) {}
-  void Render(const World& world, const Pose& pose, Frame* frame) const;
+  void Render(const World& world, const Pose& pose, Frame* frame,
+              const std::vector<Pillar>& pillars = {}) const;
   const CameraParams& params() const { return params_; }
 
  private:

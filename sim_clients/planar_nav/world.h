@@ -15,6 +15,9 @@ class b2Body;
 
 namespace anyact::sim::nav {
 
+// Actions per second: the rate at which frames are recorded and the agent is driven.
+inline constexpr int kControlRateHz = 5;
+
 // Action ids as habitat's HabitatSimActions.
 enum class Action : int { kStop = 0, kMoveForward = 1, kTurnLeft = 2, kTurnRight = 3 };
 

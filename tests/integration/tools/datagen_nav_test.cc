@@ -1,5 +1,6 @@
 // `anyact datagen nav-episodes` then `anyact datagen nav`, as a user runs them, and the dataset
-// read back: the frames and actions of each demo are its episode's expert rollout.
+// read back: the frames and actions of each demo are its episode's expert rollout, and walkers
+// (--distractors) change the frames but not the actions.
 
 #include <filesystem>
 
@@ -46,7 +47,21 @@ TEST(DatagenNavTest, WritesExpertRolloutsAsDemosAndResumes) {
     }
     EXPECT_TRUE(d.success);
     EXPECT_EQ(d.attributes.at("episode_id"), std::to_string(e.episode_id));
+    EXPECT_EQ(d.attributes.at("distractors"), "0");
   }
+  // With walkers drawn in, the same episode has the same actions and other frames.
+  const std::string walkers = dir + "/walkers.h5";
+  auto datagen = core::Subprocess::Start(
+      {ANYACT_BIN, "datagen", "nav", "--episodes", dir + "/r2r", "--split", "val_unseen",
+       "--limit", "1", "--size", "32", "--distractors", "2", "--out", walkers},
+      dir + ".walkers.txt");
+  ASSERT_EQ(datagen.Wait(120s), 0);
+  const learning::Demo plain = reader.Read(0);
+  const learning::Demo drawn = learning::DatasetReader::Open(walkers).Read(0);
+  EXPECT_EQ(drawn.attributes.at("distractors"), "2");
+  EXPECT_EQ(drawn.actions, plain.actions);
+  ASSERT_EQ(drawn.frames.size(), plain.frames.size());
+  EXPECT_NE(drawn.frames, plain.frames);
 }
 
 }  // namespace
