@@ -1,5 +1,6 @@
-// Throughput of the navigation simulator: physics steps, camera frames, geodesic queries, expert
-// episodes and episode generation. Run: build/bench/planar_nav_bench
+// Throughput of the navigation simulator: physics steps, camera frames (with and without
+// walkers), geodesic queries, expert episodes and episode generation.
+// Run: build/bench/planar_nav_bench
 
 #include <random>
 
@@ -27,6 +28,7 @@ void BM_PhysicsStep(benchmark::State& state) {
 }
 BENCHMARK(BM_PhysicsStep);
 
+// Arguments: image size, walkers drawn (datagen nav --distractors).
 void BM_Render(benchmark::State& state) {
   World world(Plan());
   CameraParams cp;
@@ -34,13 +36,16 @@ void BM_Render(benchmark::State& state) {
   Camera camera(cp);
   Frame frame;
   const Pose pose{Plan().rooms[0].bounds.Center(), 0.3};
+  const Walkers walkers(static_cast<int>(state.range(1)), 5);
+  double t = 0;
   for (auto _ : state) {
-    camera.Render(world, pose, &frame);
+    camera.Render(world, pose, &frame, walkers.At(t, pose));
+    t += 0.2;
     benchmark::DoNotOptimize(frame.rgb.data());
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_Render)->Arg(128)->Arg(224);
+BENCHMARK(BM_Render)->Args({128, 0})->Args({224, 0})->Args({128, 3});
 
 // What an episode costs per step: one action and one 128 px frame.
 void BM_StepAndRender128(benchmark::State& state) {

@@ -52,8 +52,8 @@ TEST(DatagenNavTest, WritesExpertRolloutsAsDemosAndResumes) {
   // With walkers drawn in, the same episode has the same actions and other frames.
   const std::string walkers = dir + "/walkers.h5";
   auto datagen = core::Subprocess::Start(
-      {ANYACT_BIN, "datagen", "nav", "--episodes", dir + "/r2r", "--split", "val_unseen",
-       "--limit", "1", "--size", "32", "--distractors", "2", "--out", walkers},
+      {ANYACT_BIN, "datagen", "nav", "--episodes", dir + "/r2r", "--split", "val_unseen", "--limit",
+       "1", "--size", "32", "--distractors", "2", "--out", walkers},
       dir + ".walkers.txt");
   ASSERT_EQ(datagen.Wait(120s), 0);
   const learning::Demo plain = reader.Read(0);
