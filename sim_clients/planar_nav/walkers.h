@@ -27,7 +27,7 @@ struct Pillar {
 class Walkers {
  public:
   static constexpr int kMaxCount = 4;
-  // Bearings stay within the camera's 90 degree view, with the body's width to spare.
+  // A walker's centre stays within this of the optical axis, inside the camera's 45 degrees.
   static constexpr double kMaxBearingDeg = 40;
   static constexpr double kMinDistance = 0.8, kMaxDistance = 4.0;  // metres from the eye
 

@@ -4,6 +4,8 @@
 #include "sim_clients/planar_nav/walkers.h"
 
 #include <cmath>
+#include <numbers>
+#include <utility>
 
 #include <gtest/gtest.h>
 
