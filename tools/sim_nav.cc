@@ -84,9 +84,9 @@ int RunSimNav(const SimNavOptions& o) {
   nav::Frame frame;
   cv::Mat map, view;
   auto draw = [&] {
-    camera.Render(world, world.pose(), &frame,
-                  walkers.At(static_cast<double>(step) / nav::kControlRateHz, world.pose()));
-    nav::DrawMap(plan, path, goal, world.pose(), 40, &map);
+    const auto pillars = walkers.At(static_cast<double>(step) / nav::kControlRateHz, world.pose());
+    camera.Render(world, world.pose(), &frame, pillars);
+    nav::DrawMap(plan, path, goal, world.pose(), 40, &map, pillars);
     nav::ComposeView(frame, map, &view);
     if (video) {
       if (!writer.isOpened() && !writer.open(o.render, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),

@@ -14,7 +14,7 @@ cv::Scalar Bgr(Rgb c) { return cv::Scalar(c.b, c.g, c.r); }
 }  // namespace
 
 void DrawMap(const FloorPlan& plan, const std::vector<Vec2>& path, const Vec2* goal,
-             const Pose& agent, double ppm, cv::Mat* out) {
+             const Pose& agent, double ppm, cv::Mat* out, const std::vector<Pillar>& pillars) {
   const double margin = 0.5;
   const int w = static_cast<int>((plan.bounds.Width() + 2 * margin) * ppm);
   const int h = static_cast<int>((plan.bounds.Height() + 2 * margin) * ppm);
@@ -41,6 +41,11 @@ void DrawMap(const FloorPlan& plan, const std::vector<Vec2>& path, const Vec2* g
     cv::line(*out, px(path[i - 1]), px(path[i]), cv::Scalar(0, 140, 255), 2, cv::LINE_AA);
   }
   if (goal) cv::circle(*out, px(*goal), static_cast<int>(ppm * 0.25), cv::Scalar(0, 200, 0), -1);
+  for (const Pillar& p : pillars) {
+    const int r = std::max(2, static_cast<int>(ppm * p.radius));
+    cv::circle(*out, px(p.centre), r, Bgr(p.colour), -1, cv::LINE_AA);
+    cv::circle(*out, px(p.centre), r, cv::Scalar(20, 20, 20), 1, cv::LINE_AA);
+  }
   const cv::Point a = px(agent.position);
   cv::circle(*out, a, std::max(3, int(ppm * 0.15)), cv::Scalar(0, 0, 230), -1, cv::LINE_AA);
   cv::line(*out, a, px(agent.position + FromAngle(agent.yaw) * 0.6), cv::Scalar(0, 0, 230), 2,
