@@ -110,10 +110,7 @@ void RegisterDatagenNav(CLI::App* datagen) {
   sub->add_option("--out", o->out, "output HDF5 file (appended to if it exists)")->required();
   sub->add_option("--limit", o->limit, "only the first N episodes (0: all)");
   sub->add_option("--size", o->size, "camera image size in pixels")->capture_default_str();
-  sub->add_option("--distractors", o->distractors,
-                  "walkers drawn beside the agent: task-irrelevant motion in the frames")
-      ->capture_default_str()
-      ->check(CLI::Range(0, nav::Walkers::kMaxCount));
+  AddWalkersOption(sub, &o->distractors);
   SetAction(sub, [o] { return Run(*o); });
 }
 

@@ -1,9 +1,11 @@
 #pragma once
-// The options every navigation verb shares: which episode folder and which split.
+// The options the navigation verbs share: the episode folder and split, and the walkers.
 
 #include <string>
 
 #include <CLI/CLI.hpp>
+
+#include "sim_clients/planar_nav/walkers.h"
 
 namespace anyact::tools {
 
@@ -11,6 +13,15 @@ inline void AddEpisodeOptions(CLI::App* sub, std::string* episodes, std::string*
   sub->add_option("--episodes", *episodes, "folder from `anyact datagen nav-episodes`")
       ->capture_default_str();
   sub->add_option("--split", *split, "train, val_seen or val_unseen")->capture_default_str();
+}
+
+// `--distractors N`: walkers drawn beside the agent, as `sim::nav::Walkers::ForEpisode` places
+// them.
+inline void AddWalkersOption(CLI::App* sub, int* count) {
+  sub->add_option("--distractors", *count,
+                  "walkers drawn beside the agent: task-irrelevant motion in the frames")
+      ->capture_default_str()
+      ->check(CLI::Range(0, sim::nav::Walkers::kMaxCount));
 }
 
 }  // namespace anyact::tools

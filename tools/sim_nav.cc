@@ -130,9 +130,7 @@ void RegisterSim(CLI::App& app) {
   sub->add_option("--render", o->render, "output .png (last frame) or .mp4 (every step)")
       ->capture_default_str();
   sub->add_option("--size", o->size, "camera image size in pixels")->capture_default_str();
-  sub->add_option("--distractors", o->distractors, "walkers drawn beside the agent")
-      ->capture_default_str()
-      ->check(CLI::Range(0, nav::Walkers::kMaxCount));
+  AddWalkersOption(sub, &o->distractors);
   SetAction(sub, [o] { return RunSimNav(*o); });
   RegisterSimArm(sim);
 }
