@@ -21,8 +21,9 @@ using namespace anyact::learning::lam;
 struct LamProbeOptions {
   std::vector<std::string> lams, data;
   int stride = 1, threads = 2;
-  int folds = 1;      // held-out folds averaged (1 in 5 episodes held out in each)
-  bool dims = false;  // a table of each action dimension's R^2 too
+  int folds = 1;       // held-out folds averaged (1 in 5 episodes held out in each)
+  bool dims = false;   // a table of each action dimension's R^2 too
+  bool pairs = false;  // the token probes also read each two slots' joint code
 };
 
 // What the reference probes read: each episode's pair interval and backbone features. Folders
@@ -42,10 +43,13 @@ int Run(const LamProbeOptions& o) {
     throw core::ConfigError("lam probe", "--stride", std::to_string(o.stride), "must be >= 1");
   ProbeOptions po;
   po.folds = o.folds;
+  po.pairs = o.pairs;
   if (o.folds < 1 || o.folds > po.holdout_every) {
     throw core::ConfigError("lam probe", "--folds", std::to_string(o.folds),
                             "must be in [1, " + std::to_string(po.holdout_every) + "]");
   }
+  if (o.pairs)
+    std::printf("Token probes: one-hots of each token and of each two tokens' joint code.\n");
   if (o.folds > 1)
     std::printf("Scores: the mean of %d folds, each holding out 1 episode in %d.\n", o.folds,
                 po.holdout_every);
@@ -106,6 +110,8 @@ void RegisterLamProbe(CLI::App* lam) {
       ->capture_default_str();
   sub->add_flag("--dims", o->dims,
                 "also a table of each action dimension's R^2 and share of the variance");
+  sub->add_flag("--pairs", o->pairs,
+                "token probes also read the joint code of every two tokens (not only their sum)");
   SetAction(sub, [o] { return Run(*o); });
 }
 

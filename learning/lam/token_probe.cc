@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -17,7 +18,34 @@ torch::Tensor OneHot(const torch::Tensor& tokens, int64_t num_codes) {
   return torch::cat({oh.flatten(1), torch::ones({tokens.size(0), 1}, torch::kDouble)}, 1);
 }
 
+// The one-hots of OneHot, then per slot pair (i < j) a one-hot of their joint code. Each slot's
+// ids are taken from its own min..max range, so side-by-side codebooks need no K^2 of zeros.
+torch::Tensor PairHot(const torch::Tensor& tokens, int64_t num_codes) {
+  std::vector<torch::Tensor> cols = {OneHot(tokens, num_codes)};
+  const int64_t n = tokens.size(1);
+  std::vector<torch::Tensor> local;
+  std::vector<int64_t> width;
+  for (int64_t i = 0; i < n; ++i) {
+    const torch::Tensor t = tokens.select(1, i);
+    const int64_t lo = t.min().item<int64_t>();
+    local.push_back(t - lo);
+    width.push_back(t.max().item<int64_t>() - lo + 1);
+  }
+  for (int64_t i = 0; i < n; ++i) {
+    for (int64_t j = i + 1; j < n; ++j) {
+      const torch::Tensor joint = local[i] * width[j] + local[j];
+      cols.push_back(torch::one_hot(joint, width[i] * width[j]).to(torch::kDouble));
+    }
+  }
+  return torch::cat(cols, 1);
+}
+
+// Ridge weights; in the dual form (an n x n solve) when there are more inputs than rows.
 torch::Tensor Ridge(const torch::Tensor& x, const torch::Tensor& y, double ridge) {
+  if (x.size(1) > x.size(0)) {
+    const torch::Tensor eye = torch::eye(x.size(0), torch::kDouble) * ridge;
+    return x.t().matmul(torch::linalg::solve(x.matmul(x.t()) + eye, y, true));
+  }
   const torch::Tensor eye = torch::eye(x.size(1), torch::kDouble) * ridge;
   return torch::linalg::solve(x.t().matmul(x) + eye, x.t().matmul(y), true);
 }
@@ -77,7 +105,8 @@ std::vector<ProbeResult> ProbeTokens(const PairDataset& data, const torch::Tenso
                                      int64_t num_codes, const ProbeOptions& options) {
   TORCH_CHECK(tokens.dim() == 2 && tokens.size(0) == data.num_pairs(), "probe: tokens ",
               tokens.sizes(), " are not pairs x N for ", data.num_pairs(), " pairs");
-  return ProbeInputs(data, OneHot(tokens.to(torch::kInt64), num_codes), options);
+  const torch::Tensor t = tokens.to(torch::kInt64);
+  return ProbeInputs(data, options.pairs ? PairHot(t, num_codes) : OneHot(t, num_codes), options);
 }
 
 std::vector<ProbeResult> ProbeFeatures(const PairDataset& data, FeatureInput input,

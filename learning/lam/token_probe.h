@@ -1,5 +1,6 @@
 #pragma once
-// Do the latent tokens carry the action? A linear probe (ridge regression on one-hot tokens)
+// Do the latent tokens carry the action? A linear probe (ridge regression on one-hot tokens,
+// optionally of token pairs too)
 // from a pair's tokens to the true action, fitted on some episodes and scored on held-out ones,
 // per embodiment: accuracy for discrete-step agents, R^2 otherwise (the paper's Table III
 // claim, at small scale). Actions are read here only, never in training or labelling.
@@ -57,6 +58,9 @@ struct ProbeOptions {
   // Cross-validation: folds fold, fold + 1, ... are each held out in turn and the scores and
   // baselines averaged; train / test pairs are then summed over the folds.
   int folds = 1;
+  // Token probes only: also a one-hot of the joint code of every two token slots, so the probe
+  // can read an action that two tokens hold together (a one-hot linear probe adds their effects).
+  bool pairs = false;
   void Validate() const;  // throws core::ConfigError naming the key and value
 };
 

@@ -87,6 +87,36 @@ TEST(TokenProbeTest, ActionTokensScoreOneConstantTokensScoreTheBaseline) {
   std::filesystem::remove(path);
 }
 
+TEST(TokenProbeTest, PairsReadAnActionThatTwoTokensHoldTogether) {
+  const std::string path = ::testing::TempDir() + "anyact_probe_pairs.hdf5";
+  {
+    auto w = DatasetWriter::Create(path);
+    for (int i = 0; i < 10; ++i) w.Write(MakeDemo("planar_nav", 5, 41, i));
+  }
+  const PairDataset data = PairDataset::Load({path}, FramePairParams{}, 4);
+  // Action a in 0..3: slot 2 holds its high bit, slots 0 and 1 its low bit as their XOR.
+  torch::manual_seed(3);
+  auto tokens = torch::zeros({data.num_pairs(), 4}, torch::kInt64);
+  for (int64_t p = 0; p < data.num_pairs(); ++p) {
+    const LamEpisode& e = data.episodes()[data.EpisodeOf(p)];
+    const auto a = static_cast<int64_t>(e.actions[data.FramesOf(p).first][0].item<float>());
+    const int64_t r = torch::randint(0, 2, {1}).item<int64_t>();
+    tokens[p][0] = r, tokens[p][1] = r ^ (a & 1), tokens[p][2] = a >> 1;
+  }
+  ProbeOptions cv;
+  cv.folds = 5;
+  const auto linear = ProbeTokens(data, tokens, 16, cv);
+  cv.pairs = true;
+  const auto pairs = ProbeTokens(data, tokens, 16, cv);
+  ASSERT_EQ(linear.size(), 1u);
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_GT(pairs[0].score, 0.99);
+  EXPECT_LT(linear[0].score, 0.8);  // the high bit only: about 0.5
+  // Side by side codebooks (ids offset by 16) and more inputs than rows (the dual solve).
+  const auto wide = ProbeTokens(data, torch::cat({tokens, tokens + 16}, 1), 32, cv);
+  EXPECT_GT(wide[0].score, 0.99);
+}
+
 TEST(TokenProbeTest, DimensionScoresSayWhichActionDimensionTheScoreComesFrom) {
   const std::string path = ::testing::TempDir() + "anyact_probe_dims.hdf5";
   {
