@@ -15,8 +15,7 @@ inline void AddEpisodeOptions(CLI::App* sub, std::string* episodes, std::string*
   sub->add_option("--split", *split, "train, val_seen or val_unseen")->capture_default_str();
 }
 
-// `--distractors N`: walkers drawn beside the agent, as `sim::nav::Walkers::ForEpisode` places
-// them.
+// `--distractors N`: walkers beside the agent, placed by `sim::nav::Walkers::ForEpisode`.
 inline void AddWalkersOption(CLI::App* sub, int* count) {
   sub->add_option("--distractors", *count,
                   "walkers drawn beside the agent: task-irrelevant motion in the frames")

@@ -1,9 +1,9 @@
 #pragma once
 // Do the latent tokens carry the action? A linear probe (ridge regression on one-hot tokens,
-// optionally of token pairs too)
-// from a pair's tokens to the true action, fitted on some episodes and scored on held-out ones,
-// per embodiment: accuracy for discrete-step agents, R^2 otherwise (the paper's Table III
-// claim, at small scale). Actions are read here only, never in training or labelling.
+// optionally of token pairs too) from a pair's tokens to the true action, fitted on some
+// episodes and scored on held-out ones, per embodiment: accuracy for discrete-step agents, R^2
+// otherwise (the paper's Table III claim, at small scale). Actions are read here only, never in
+// training or labelling.
 //
 //   std::vector<ProbeResult> r = ProbeTokens(data, tokens, 16);   // tokens: pairs x N codes
 
