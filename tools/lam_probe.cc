@@ -1,16 +1,20 @@
 // anyact lam probe: do a model's tokens carry the actions? Labels every frame pair of the
 // datasets with the model and fits the held-out linear probe per embodiment (the table `train
 // lam` ends with), beside the backbone's feature change as the reference. Compare folders
-// (task-centric, task-irrelevant, Genie-style, pixel targets) on the same data.
+// (task-centric, task-irrelevant, Genie-style, pixel targets) on the same data. --policy adds
+// the policy path of learning/lam/policy_probe.h: how well a linear policy's predicted tokens
+// decode to actions.
 
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <iterator>
 #include <memory>
 
 #include "core/error.h"
 #include "core/random.h"
 #include "learning/lam/lam_folder.h"
+#include "learning/lam/policy_probe.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
@@ -21,9 +25,10 @@ using namespace anyact::learning::lam;
 struct LamProbeOptions {
   std::vector<std::string> lams, data;
   int stride = 1, threads = 2;
-  int folds = 1;       // held-out folds averaged (1 in 5 episodes held out in each)
-  bool dims = false;   // a table of each action dimension's R^2 too
-  bool pairs = false;  // the token probes also read each two slots' joint code
+  int folds = 1;        // held-out folds averaged (1 in 5 episodes held out in each)
+  bool dims = false;    // a table of each action dimension's R^2 too
+  bool pairs = false;   // the token probes also read each two slots' joint code
+  bool policy = false;  // the policy path: tokens predicted from o_t and words, then decoded
 };
 
 // What the reference probes read: each episode's pair interval and backbone features. Folders
@@ -53,7 +58,7 @@ int Run(const LamProbeOptions& o) {
   if (o.folds > 1)
     std::printf("Scores: the mean of %d folds, each holding out 1 episode in %d.\n", o.folds,
                 po.holdout_every);
-  std::vector<std::pair<std::string, ProbeRow>> summary;
+  SummaryRows summary, policy;
   std::vector<uint64_t> keys;  // of the pairs whose references are in the summary
   for (size_t i = 0; i < o.lams.size(); ++i) {
     const std::string& dir = o.lams[i];
@@ -71,22 +76,47 @@ int Run(const LamProbeOptions& o) {
     const std::vector<ProbeRow> rows =
         ProbeRows(labelled.data, labelled.labels, lam.model->options(), new_pairs, po);
     std::printf("%s", ProbeTable(rows).c_str());
+    std::fflush(stdout);  // a table per model as it is done, not all at the end
     for (const ProbeRow& row : rows) {
       const bool reference = row.tokens.ends_with("(reference)");
       summary.emplace_back(reference ? "- (pairs of " + dir + ")" : dir, row);
     }
+    if (!o.policy) continue;
+    const std::vector<ProbeRow> paths =
+        ProbePolicyPaths(labelled.data, PolicyInputs(labelled.data),
+                         TokenSets(labelled.labels, lam.model->options()), po);
+    for (const ProbeRow& row : paths) {
+      const bool direct = &row == &paths.back();
+      if (!direct)
+        policy.emplace_back(dir, row);
+      else if (new_pairs)
+        policy.emplace_back("- (pairs of " + dir + ")", row);
+    }
   }
-  if (keys.size() == 1) {
-    for (auto& [model, row] : summary)
-      if (model.starts_with("-")) model = "-";  // one set of pairs: no need to say whose
+  for (auto* rows : {&summary, &policy}) {
+    if (keys.size() == 1) {
+      for (auto& [model, row] : *rows)
+        if (model.starts_with("-")) model = "-";  // one set of pairs: no need to say whose
+    }
+    // References last, below every model's tokens.
+    std::stable_partition(rows->begin(), rows->end(),
+                          [](const auto& mr) { return !mr.first.starts_with("-"); });
   }
-  // References last, below every model's tokens.
-  std::stable_partition(summary.begin(), summary.end(),
-                        [](const auto& mr) { return !mr.first.starts_with("-"); });
   std::printf("\n## All models, held-out score per embodiment\n%s", ProbeSummary(summary).c_str());
   if (o.dims) {
     std::printf("\n## Per action dimension: held-out R^2 (share of the variance)\n%s",
                 DimensionTable(summary).c_str());
+  }
+  if (o.policy) {
+    std::printf(
+        "\n## Policy path: held-out score of the actions decoded from the tokens a linear policy "
+        "predicts from o_t and the instruction's words\n%s",
+        ProbeSummary(policy).c_str());
+    SummaryRows tokens;  // the direct rows predict no token
+    std::copy_if(policy.begin(), policy.end(), std::back_inserter(tokens),
+                 [](const auto& mr) { return !mr.first.starts_with("-"); });
+    std::printf("\n## Policy path: share of token slots predicted right (most common code's)\n%s",
+                TokenAccuracyTable(tokens).c_str());
   }
   return 0;
 }
@@ -112,6 +142,9 @@ void RegisterLamProbe(CLI::App* lam) {
                 "also a table of each action dimension's R^2 and share of the variance");
   sub->add_flag("--pairs", o->pairs,
                 "token probes also read the joint code of every two tokens (not only their sum)");
+  sub->add_flag("--policy", o->policy,
+                "also the policy path: each token set predicted from o_t and the instruction by a "
+                "linear policy, then decoded to actions (a stand-in for the paper's Table III)");
   SetAction(sub, [o] { return Run(*o); });
 }
 

@@ -8,6 +8,7 @@
 //   std::vector<ProbeResult> r = ProbeTokens(data, tokens, 16);   // tokens: pairs x N codes
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 
 #include "learning/lam/latent_action_model.h"
 #include "learning/lam/pair_dataset.h"
+#include "learning/lam/probe_fit.h"
 
 namespace anyact::learning::lam {
 
@@ -35,34 +37,16 @@ struct PairLabels {
 PairLabels LabelPairs(LatentActionModel& model, const PairDataset& data,
                       const WordTokenizer* tokenizer, int64_t batch = 128);
 
-struct ProbeResult {
-  std::string embodiment;
-  bool discrete = false;
-  int64_t train_pairs = 0, test_pairs = 0;
-  double score = 0;     // held-out accuracy (discrete) or variance-weighted R^2
-  double baseline = 0;  // majority class share (discrete) or 0 (R^2 of the mean)
-  // Continuous actions: each dimension's held-out R^2 and its share of the held-out variance;
-  // score is their share-weighted sum, so these say which dimensions it comes from.
-  std::vector<double> dim_scores, dim_shares;
-  // Continuous actions with open/close dimensions (every step -1 or +1: a gripper command):
-  // the variance-weighted R^2 of the other dimensions alone. A gripper holds most of an arm's
-  // action variance, and o_t shows whether it is closed, so score alone says little of motion.
-  bool has_binary = false;
-  double motion_score = 0;
+// Each slot's codes as 0-based ids of its own min..max range, so side-by-side codebooks (ids
+// offset) need no columns for each other's ids.
+struct SlotCodes {
+  torch::Tensor local;  // pairs x N
+  std::vector<int64_t> lo, width;
 };
+SlotCodes Localise(const torch::Tensor& tokens);
 
-struct ProbeOptions {
-  double ridge = 1e-2;
-  int holdout_every = 5;  // episodes with index % holdout_every == fold are held out
-  int fold = 0;
-  // Cross-validation: folds fold, fold + 1, ... are each held out in turn and the scores and
-  // baselines averaged; train / test pairs are then summed over the folds.
-  int folds = 1;
-  // Token probes only: also a one-hot of the joint code of every two token slots, so the probe
-  // can read an action that two tokens hold together (a one-hot linear probe adds their effects).
-  bool pairs = false;
-  void Validate() const;  // throws core::ConfigError naming the key and value
-};
+// One-hot per token slot, plus a bias column: pairs x (N * num_codes + 1).
+torch::Tensor OneHot(const torch::Tensor& tokens, int64_t num_codes);
 
 // tokens: num_pairs x N int64 code ids (one codebook, or several side by side with ids offset
 // so they do not collide), num_codes: the id range. The target of a pair (t, t + k) is the
@@ -77,12 +61,26 @@ enum class FeatureInput {
              // decoder given o_t can predict without any token
 };
 
+// The backbone features of every pair, pairs x P * D, each column standardised (statistics of
+// the inputs only), so a ridge means the same whatever the backbone's feature scale.
+torch::Tensor FeatureMatrix(const PairDataset& data, FeatureInput input);
+
 // The same probe on the backbone features: the references the tokens' scores are read against.
 std::vector<ProbeResult> ProbeFeatures(const PairDataset& data, FeatureInput input,
                                        const ProbeOptions& options = {});
 
 // The markdown table of prediction and copy MSE per embodiment: where the tokens help.
 std::string ErrorTable(const PairLabels& labels);
+
+// A set of tokens to probe: one codebook's, or several side by side with ids offset.
+struct TokenSet {
+  std::string name;
+  torch::Tensor tokens;  // pairs x N code ids
+  int64_t num_codes = 0;
+};
+// A model's token sets: its own codebook ("TI (stage 1)" or "genie (all change)"), and for
+// stage 2 "TC (stage 2)" and both side by side, "TI + TC".
+std::vector<TokenSet> TokenSets(const PairLabels& labels, const LamOptions& mo);
 
 // The probes of one token set (or reference), per embodiment.
 struct ProbeRow {
@@ -100,13 +98,24 @@ std::vector<ProbeRow> ProbeRows(const PairDataset& data, const PairLabels& label
 std::string ProbeTable(const std::vector<ProbeRow>& rows);
 std::string ProbeTable(const PairDataset& data, const PairLabels& labels, const LamOptions& mo);
 
-// One line per (model, token set) and one column per embodiment: the scores side by side, as
-// the paper's claim compares them. rows: (model name, row) pairs.
-std::string ProbeSummary(const std::vector<std::pair<std::string, ProbeRow>>& rows);
+// (model name, row) pairs: the lines of the summary tables.
+using SummaryRows = std::vector<std::pair<std::string, ProbeRow>>;
+
+// One line per (model, token set) and a group of columns per embodiment, in first-seen order:
+// head(e) names the group's columns, cells(e, r) fills them (r: the row's result for e, or null).
+using ColumnHeads = std::function<std::vector<std::string>(const std::string& embodiment)>;
+using ColumnCells =
+    std::function<std::vector<std::string>(const std::string& embodiment, const ProbeResult* r)>;
+std::string EmbodimentColumns(const SummaryRows& rows, const ColumnHeads& head,
+                              const ColumnCells& cells);
+
+// The scores side by side, as the paper's claim compares them: a column per embodiment, and
+// one of the motion dimensions' R^2 for embodiments with open/close dimensions.
+std::string ProbeSummary(const SummaryRows& rows);
 
 // One line per (model, token set, continuous embodiment): each action dimension's R^2 with its
 // share of the variance in brackets. rows: as for ProbeSummary.
-std::string DimensionTable(const std::vector<std::pair<std::string, ProbeRow>>& rows);
+std::string DimensionTable(const SummaryRows& rows);
 
 // The probe on any pairs x F design matrix (rows in pair order, a bias column included).
 std::vector<ProbeResult> ProbeInputs(const PairDataset& data, const torch::Tensor& inputs,

@@ -178,7 +178,7 @@ TEST_F(LamToolsTest, ProbeComparesFoldersOnTheSameData) {
   ASSERT_EQ(Run(Train("2", "probe2f", {"--init", dir_ + "/probe1", "--ti-encoder", "frozen"})), 0)
       << Slurp(last_log_);
   ASSERT_EQ(Run({"lam", "probe", "--lam", dir_ + "/probe1", dir_ + "/probe_genie",
-                 dir_ + "/probe2f", "--data", File("arm7"), File("hand")}),
+                 dir_ + "/probe2f", "--data", File("arm7"), File("hand"), "--policy"}),
             0)
       << Slurp(last_log_);
   const std::string log = Slurp(last_log_);
@@ -203,6 +203,17 @@ TEST_F(LamToolsTest, ProbeComparesFoldersOnTheSameData) {
       << log;
   EXPECT_NE(log.find("/probe2f | TC (stage 2) |", summary), std::string::npos) << log;
   EXPECT_NE(log.find("| - | o_t alone (reference) |", summary), std::string::npos) << log;
+  // --policy: the decoded actions of each token set's predicted tokens, the direct fit once
+  // (all three folders share one backbone), then the tokens' accuracy without it.
+  const size_t policy = log.find("## Policy path: held-out score", summary);
+  ASSERT_NE(policy, std::string::npos) << log;
+  EXPECT_NE(log.find("/probe_genie | genie (all change) |", policy), std::string::npos) << log;
+  const size_t direct = log.find("| - | o_t + words (direct) |", policy);
+  EXPECT_NE(direct, std::string::npos) << log;
+  EXPECT_EQ(log.find("| - | o_t + words (direct) |", direct + 1), std::string::npos) << log;
+  const size_t accuracy = log.find("## Policy path: share of token slots", policy);
+  ASSERT_NE(accuracy, std::string::npos) << log;
+  EXPECT_NE(log.find("/probe2f | TI + TC |", accuracy), std::string::npos) << log;
 
   // lam curves: the stage 2 is drawn after its stage 1's 6 steps, the Genie run from 0.
   const std::string png = dir_ + "/curves.png";

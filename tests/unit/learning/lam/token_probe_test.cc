@@ -10,21 +10,10 @@
 
 #include "core/error.h"
 #include "learning/datasets/hdf5_dataset.h"
+#include "tests/unit/learning/lam/probe_fixtures.h"
 
 namespace anyact::learning::lam {
 namespace {
-
-Demo MakeDemo(const std::string& embodiment, float rate, int steps, int seed) {
-  Demo d;
-  d.embodiment = embodiment;
-  d.control_rate_hz = rate;
-  d.num_steps = steps;
-  d.height = d.width = 4;
-  d.frames.assign(static_cast<size_t>(steps) * 4 * 4 * 3, 0);
-  d.action_dim = 1;
-  for (int t = 0; t < steps; ++t) d.actions.push_back(static_cast<float>((t * 7 + seed) % 4));
-  return d;
-}
 
 TEST(TokenProbeTest, ActionTokensScoreOneConstantTokensScoreTheBaseline) {
   const std::string path = ::testing::TempDir() + "anyact_probe.hdf5";
@@ -185,18 +174,6 @@ TEST(TokenProbeTest, DimensionScoresSayWhichActionDimensionTheScoreComesFrom) {
       << table;
   std::filesystem::remove(path);
 }
-
-// A test double of the backbone: one patch whose one feature is the frame's mean pixel.
-class MeanPixelBackbone : public Backbone {
- public:
-  torch::Tensor Encode(const torch::Tensor& frames) override {
-    return frames.mean({1, 2, 3}).view({-1, 1, 1});
-  }
-  int64_t num_patches() const override { return 1; }
-  int64_t feature_dim() const override { return 1; }
-  int64_t image_size() const override { return 4; }
-  std::string name() const override { return "mean pixel"; }
-};
 
 TEST(TokenProbeTest, FeatureChangeThatIsTheSummedActionScoresOne) {
   const std::string path = ::testing::TempDir() + "anyact_probe_features.hdf5";

@@ -1,0 +1,119 @@
+#include "learning/lam/policy_probe.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "learning/lam/word_tokenizer.h"
+
+namespace anyact::learning::lam {
+namespace {
+
+// The classifier's targets: one one-hot block per slot, rows x sum(width).
+torch::Tensor SlotTargets(const SlotCodes& s, const torch::Tensor& rows) {
+  std::vector<torch::Tensor> blocks;
+  const torch::Tensor local = s.local.index_select(0, rows);
+  for (size_t i = 0; i < s.width.size(); ++i) {
+    blocks.push_back(torch::one_hot(local.select(1, static_cast<int64_t>(i)), s.width[i])
+                         .to(torch::kDouble));
+  }
+  return torch::cat(blocks, 1);
+}
+
+// The argmax of each slot's block of classifier scores, back in the set's code ids.
+torch::Tensor SlotArgmax(const SlotCodes& s, const torch::Tensor& scores) {
+  std::vector<torch::Tensor> cols;
+  int64_t at = 0;
+  for (size_t i = 0; i < s.width.size(); ++i) {
+    cols.push_back(scores.slice(1, at, at + s.width[i]).argmax(1) + s.lo[i]);
+    at += s.width[i];
+  }
+  return torch::stack(cols, 1);
+}
+
+// Per slot, the share of test rows whose code is the slot's most common fitted code; the mean.
+double MajorityShare(const torch::Tensor& train, const torch::Tensor& test) {
+  double sum = 0;
+  for (int64_t i = 0; i < train.size(1); ++i) {
+    const torch::Tensor tr = train.select(1, i), te = test.select(1, i);
+    const int64_t lo = std::min(tr.min().item<int64_t>(), te.min().item<int64_t>());
+    const int64_t mode = torch::bincount(tr - lo).argmax().item<int64_t>() + lo;
+    sum += te.eq(mode).to(torch::kDouble).mean().item<double>();
+  }
+  return sum / static_cast<double>(train.size(1));
+}
+
+}  // namespace
+
+torch::Tensor PolicyInputs(const PairDataset& data) {
+  const torch::Tensor features = FeatureMatrix(data, FeatureInput::kCurrent);
+  const WordTokenizer vocab = WordTokenizer::Build(data.Instructions());
+  torch::Tensor words = torch::zeros({data.num_pairs(), vocab.size()}, torch::kDouble);
+  for (int64_t p = 0; p < data.num_pairs(); ++p) {
+    const std::string& text = data.episodes()[data.EpisodeOf(p)].instruction;
+    const auto n = static_cast<int>(WordTokenizer::Words(text).size()) + 1;
+    for (int64_t id : vocab.Encode(text, n))
+      if (id >= WordTokenizer::kFirstWord) words[p][id] = 1.0;
+  }
+  words = (words - words.mean(0)) / words.std(0).clamp_min(1e-9);
+  return torch::cat({features, words, torch::ones({data.num_pairs(), 1}, torch::kDouble)}, 1);
+}
+
+std::vector<ProbeRow> ProbePolicyPaths(const PairDataset& data, const torch::Tensor& inputs,
+                                       const std::vector<TokenSet>& sets,
+                                       const ProbeOptions& options) {
+  TORCH_CHECK(inputs.dim() == 2 && inputs.size(0) == data.num_pairs(), "policy probe: inputs ",
+              inputs.sizes(), " are not pairs x F for ", data.num_pairs(), " pairs");
+  std::vector<torch::Tensor> tokens;
+  std::vector<SlotCodes> slots;
+  for (const TokenSet& set : sets) {
+    TORCH_CHECK(set.tokens.dim() == 2 && set.tokens.size(0) == data.num_pairs(),
+                "policy probe: tokens of ", set.name, " are not pairs x N");
+    tokens.push_back(set.tokens.to(torch::kInt64));
+    slots.push_back(Localise(tokens.back()));
+  }
+  // Dense inputs: one unit of shrinkage per column, as the feature references.
+  const double dense_ridge = std::max(options.ridge, static_cast<double>(inputs.size(1)));
+  const FoldRows rows = OverFolds(options, [&](const ProbeOptions& one) {
+    FoldRows out(sets.size() + 1);
+    for (const EmbodimentSplit& s : SplitPairs(data, one)) {
+      const torch::Tensor train = Ids(s.train), test = Ids(s.test);
+      const torch::Tensor ptr = inputs.index_select(0, train), pte = inputs.index_select(0, test);
+      // One solve for every set's classifier: their targets side by side.
+      std::vector<torch::Tensor> targets;
+      for (const SlotCodes& sc : slots) targets.push_back(SlotTargets(sc, train));
+      const torch::Tensor scores = pte.matmul(Ridge(ptr, torch::cat(targets, 1), dense_ridge));
+      int64_t at = 0;
+      for (size_t i = 0; i < sets.size(); ++i) {
+        const int64_t w = targets[i].size(1);
+        const torch::Tensor predicted = SlotArgmax(slots[i], scores.slice(1, at, at + w));
+        at += w;
+        const torch::Tensor truth = tokens[i].index_select(0, test);
+        const torch::Tensor fitted = tokens[i].index_select(0, train);
+        // The decoder learns what each true token means; it is scored on the policy's tokens.
+        ProbeResult r = FitAndScore(s, OneHot(fitted, sets[i].num_codes),
+                                    OneHot(predicted, sets[i].num_codes), one.ridge);
+        r.token_accuracy = predicted.eq(truth).to(torch::kDouble).mean().item<double>();
+        r.token_baseline = MajorityShare(fitted, truth);
+        out[i].push_back(r);
+      }
+      out.back().push_back(FitAndScore(s, ptr, pte, dense_ridge));
+    }
+    return out;
+  });
+  std::vector<ProbeRow> result;
+  for (size_t i = 0; i < sets.size(); ++i) result.push_back({sets[i].name, rows[i]});
+  result.push_back({"o_t + words (direct)", rows.back()});
+  return result;
+}
+
+std::string TokenAccuracyTable(const SummaryRows& rows) {
+  return EmbodimentColumns(
+      rows, [](const std::string& e) { return std::vector<std::string>{e}; },
+      [](const std::string&, const ProbeResult* r) {
+        return std::vector<std::string>{
+            r ? fmt::format("{:.3f} ({:.3f})", r->token_accuracy, r->token_baseline) : "-"};
+      });
+}
+
+}  // namespace anyact::learning::lam
