@@ -14,8 +14,8 @@ torch::Tensor SlotTargets(const SlotCodes& s, const torch::Tensor& rows) {
   std::vector<torch::Tensor> blocks;
   const torch::Tensor local = s.local.index_select(0, rows);
   for (size_t i = 0; i < s.width.size(); ++i) {
-    blocks.push_back(torch::one_hot(local.select(1, static_cast<int64_t>(i)), s.width[i])
-                         .to(torch::kDouble));
+    blocks.push_back(
+        torch::one_hot(local.select(1, static_cast<int64_t>(i)), s.width[i]).to(torch::kDouble));
   }
   return torch::cat(blocks, 1);
 }
@@ -36,7 +36,7 @@ double MajorityShare(const torch::Tensor& train, const torch::Tensor& test) {
   double sum = 0;
   for (int64_t i = 0; i < train.size(1); ++i) {
     const torch::Tensor tr = train.select(1, i), te = test.select(1, i);
-    const int64_t lo = std::min(tr.min().item<int64_t>(), te.min().item<int64_t>());
+    const int64_t lo = tr.min().item<int64_t>();
     const int64_t mode = torch::bincount(tr - lo).argmax().item<int64_t>() + lo;
     sum += te.eq(mode).to(torch::kDouble).mean().item<double>();
   }
@@ -49,11 +49,12 @@ torch::Tensor PolicyInputs(const PairDataset& data) {
   const torch::Tensor features = FeatureMatrix(data, FeatureInput::kCurrent);
   const WordTokenizer vocab = WordTokenizer::Build(data.Instructions());
   torch::Tensor words = torch::zeros({data.num_pairs(), vocab.size()}, torch::kDouble);
+  auto present = words.accessor<double, 2>();  // not a tensor op per word
   for (int64_t p = 0; p < data.num_pairs(); ++p) {
     const std::string& text = data.episodes()[data.EpisodeOf(p)].instruction;
     const auto n = static_cast<int>(WordTokenizer::Words(text).size()) + 1;
     for (int64_t id : vocab.Encode(text, n))
-      if (id >= WordTokenizer::kFirstWord) words[p][id] = 1.0;
+      if (id >= WordTokenizer::kFirstWord) present[p][id] = 1.0;
   }
   words = (words - words.mean(0)) / words.std(0).clamp_min(1e-9);
   return torch::cat({features, words, torch::ones({data.num_pairs(), 1}, torch::kDouble)}, 1);

@@ -69,8 +69,8 @@ TEST(PolicyProbeTest, TokensSplitByUnforeseeableMotionDecodeWorseThroughAPolicy)
 
   const std::string table = TokenAccuracyTable({{"m", rows[0]}, {"m", rows[1]}});
   EXPECT_NE(table.find("| model | tokens | planar_nav |"), std::string::npos) << table;
-  EXPECT_NE(table.find(fmt::format("| m | split | {:.3f} ({:.3f}) |", s.token_accuracy,
-                                   s.token_baseline)),
+  EXPECT_NE(table.find(
+                fmt::format("| m | split | {:.3f} ({:.3f}) |", s.token_accuracy, s.token_baseline)),
             std::string::npos)
       << table;
   std::filesystem::remove(path);
