@@ -5,8 +5,8 @@ find_package(Torch REQUIRED GLOBAL)
 
 add_library(anyact_lam STATIC frame_pairs.cc vector_quantizer.cc patch_backbone.cc
   word_tokenizer.cc lam_blocks.cc latent_action_model.cc pair_dataset.cc
-  token_probe.cc probe_fit.cc policy_probe.cc lam_folder.cc latent_labeler.cc torch_threads.cc code_usage.cc
-  lr_schedule.cc)
+  token_probe.cc probe_fit.cc policy_probe.cc lam_folder.cc latent_labeler.cc
+  torch_threads.cc code_usage.cc lr_schedule.cc)
 target_include_directories(anyact_lam PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(anyact_lam PUBLIC anyact_core anyact_datasets ${TORCH_LIBRARIES} PRIVATE yaml-cpp)
 anyact_warnings(anyact_lam)
