@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <iterator>
+#include <map>
 #include <memory>
 
 #include "core/error.h"
@@ -60,6 +61,7 @@ int Run(const LamProbeOptions& o) {
                 po.holdout_every);
   SummaryRows summary, policy;
   std::vector<uint64_t> keys;  // of the pairs whose references are in the summary
+  std::map<uint64_t, torch::Tensor> policy_inputs;  // by the same key
   for (size_t i = 0; i < o.lams.size(); ++i) {
     const std::string& dir = o.lams[i];
     LamFolder lam = LoadLamFolder(dir);
@@ -82,15 +84,15 @@ int Run(const LamProbeOptions& o) {
       summary.emplace_back(reference ? "- (pairs of " + dir + ")" : dir, row);
     }
     if (!o.policy) continue;
+    // The policy's inputs depend on the pairs only, and the direct fit is printed once per set.
+    auto [inputs, added] = policy_inputs.try_emplace(key);
+    if (added) inputs->second = PolicyInputs(labelled.data);
     const std::vector<ProbeRow> paths =
-        ProbePolicyPaths(labelled.data, PolicyInputs(labelled.data),
-                         TokenSets(labelled.labels, lam.model->options()), po);
+        ProbePolicyPaths(labelled.data, inputs->second,
+                         TokenSets(labelled.labels, lam.model->options()), po, new_pairs);
     for (const ProbeRow& row : paths) {
-      const bool direct = &row == &paths.back();
-      if (!direct)
-        policy.emplace_back(dir, row);
-      else if (new_pairs)
-        policy.emplace_back("- (pairs of " + dir + ")", row);
+      const bool direct = new_pairs && &row == &paths.back();
+      policy.emplace_back(direct ? "- (pairs of " + dir + ")" : dir, row);
     }
   }
   for (auto* rows : {&summary, &policy}) {

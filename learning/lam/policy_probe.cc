@@ -62,7 +62,7 @@ torch::Tensor PolicyInputs(const PairDataset& data) {
 
 std::vector<ProbeRow> ProbePolicyPaths(const PairDataset& data, const torch::Tensor& inputs,
                                        const std::vector<TokenSet>& sets,
-                                       const ProbeOptions& options) {
+                                       const ProbeOptions& options, bool direct) {
   TORCH_CHECK(inputs.dim() == 2 && inputs.size(0) == data.num_pairs(), "policy probe: inputs ",
               inputs.sizes(), " are not pairs x F for ", data.num_pairs(), " pairs");
   std::vector<torch::Tensor> tokens;
@@ -76,7 +76,7 @@ std::vector<ProbeRow> ProbePolicyPaths(const PairDataset& data, const torch::Ten
   // Dense inputs: one unit of shrinkage per column, as the feature references.
   const double dense_ridge = std::max(options.ridge, static_cast<double>(inputs.size(1)));
   const FoldRows rows = OverFolds(options, [&](const ProbeOptions& one) {
-    FoldRows out(sets.size() + 1);
+    FoldRows out(sets.size() + (direct ? 1 : 0));
     for (const EmbodimentSplit& s : SplitPairs(data, one)) {
       const torch::Tensor train = Ids(s.train), test = Ids(s.test);
       const torch::Tensor ptr = inputs.index_select(0, train), pte = inputs.index_select(0, test);
@@ -98,13 +98,13 @@ std::vector<ProbeRow> ProbePolicyPaths(const PairDataset& data, const torch::Ten
         r.token_baseline = MajorityShare(fitted, truth);
         out[i].push_back(r);
       }
-      out.back().push_back(FitAndScore(s, ptr, pte, dense_ridge));
+      if (direct) out.back().push_back(FitAndScore(s, ptr, pte, dense_ridge));
     }
     return out;
   });
   std::vector<ProbeRow> result;
   for (size_t i = 0; i < sets.size(); ++i) result.push_back({sets[i].name, rows[i]});
-  result.push_back({"o_t + words (direct)", rows.back()});
+  if (direct) result.push_back({"o_t + words (direct)", rows.back()});
   return result;
 }
 

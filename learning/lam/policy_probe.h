@@ -28,12 +28,12 @@ namespace anyact::learning::lam {
 // word (present or not, standardised) and a bias column.
 torch::Tensor PolicyInputs(const PairDataset& data);
 
-// One row per token set, in order, then "o_t + words (direct)": the same inputs fitted to the
-// actions themselves, which no token set can beat with a linear policy. Each token row's
-// results hold the action score through the predicted tokens and the tokens' accuracy.
+// One row per token set, in order, then (with direct) "o_t + words (direct)": the same inputs
+// fitted to the actions themselves, which no token set can beat with a linear policy. Each
+// token row's results hold the action score through the predicted tokens and their accuracy.
 std::vector<ProbeRow> ProbePolicyPaths(const PairDataset& data, const torch::Tensor& inputs,
                                        const std::vector<TokenSet>& sets,
-                                       const ProbeOptions& options = {});
+                                       const ProbeOptions& options = {}, bool direct = true);
 
 // One line per (model, token set), one column per embodiment: the share of token slots the
 // policy predicted right, with the share its slots' most common codes get in brackets.
