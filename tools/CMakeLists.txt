@@ -5,6 +5,6 @@ target_link_libraries(anyact PRIVATE anyact_transport anyact_planar_nav anyact_m
                       ${OpenCV_LIBS})
 anyact_warnings(anyact)
 # The LAM trainer links libtorch through anyact_lam; no other verb includes torch.
-target_sources(anyact PRIVATE train_lam.cc label.cc lam_inspect.cc lam_probe.cc lam_curves.cc
+target_sources(anyact PRIVATE train_lam.cc train_lam_options.cc label.cc lam_inspect.cc lam_probe.cc lam_curves.cc
   line_plot.cc)
 target_link_libraries(anyact PRIVATE anyact_lam)

@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
-#include <set>
 
 #include <torch/torch.h>
 
@@ -27,6 +26,7 @@
 #include "learning/lam/torch_threads.h"
 #include "learning/lam/word_tokenizer.h"
 #include "tools/line_plot.h"
+#include "tools/train_lam_options.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
@@ -34,31 +34,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace anyact::learning::lam;
-
-struct TrainLamOptions {
-  int stage = 0;
-  std::string variant = "univla";   // univla (language in stage 1) or genie (no language, 1 stage)
-  std::string target = "features";  // what the decoder predicts: features (the paper) or pixels
-  std::string ti_encoder;  // stage 2: frozen (empty, the default) or shared (the paper's code)
-  std::string tc_init = "stage1";  // stage 2: the TC encoder and decoder from stage1 or fresh
-  std::vector<std::string> data;
-  std::string out, init, backbone;
-  int64_t steps = 2000, batch = 32, warmup = 100;
-  double lr = 3e-4, weight_decay = 0.01, clip = 1.0;
-  std::string lr_schedule = "constant";  // or cosine: down to a tenth of --lr at --steps
-  uint64_t seed = 1;
-  int64_t backbone_steps = 300, backbone_batch = 32;
-  double window_s = 1.0, nav_rate_hz = 1.0;
-  int stride = 1;
-  int64_t model_dim = 128, blocks = 4, heads = 4, queries = 4, codes = 16, code_dim = 32;
-  int64_t tc_queries = 0, tc_codes = 0;  // stage 2's new codebook; 0: stage 1's sizes
-  int64_t dead_after = 50, max_words = 24;
-  int64_t log_every = 20, checkpoint_every = 200;
-  bool resume = false;
-  bool probe = true;  // the probe table after training (lam probe gives cross-validated ones)
-  int threads = 2;
-  std::set<std::string> given;  // the size flags set on the command line
-};
 
 // The size flags, which a stage 2 or a resumed run takes from the model it continues.
 struct SizeFlag {
@@ -72,48 +47,6 @@ constexpr SizeFlag kSizeFlags[] = {
     {"--heads", &TrainLamOptions::heads, &LamOptions::heads},
     {"--queries", &TrainLamOptions::queries, &LamOptions::num_queries},
     {"--codes", &TrainLamOptions::codes, &LamOptions::num_codes}};
-
-void Validate(const TrainLamOptions& o) {
-  const std::string src = "train lam";
-  if (o.stage != 1 && o.stage != 2)
-    throw core::ConfigError(src, "--stage", std::to_string(o.stage), "must be 1 or 2");
-  if (o.variant != "univla" && o.variant != "genie")
-    throw core::ConfigError(src, "--variant", o.variant, "must be univla or genie");
-  if (o.target != "features" && o.target != "pixels")
-    throw core::ConfigError(src, "--target", o.target, "must be features or pixels");
-  if (!o.ti_encoder.empty() && o.ti_encoder != "shared" && o.ti_encoder != "frozen")
-    throw core::ConfigError(src, "--ti-encoder", o.ti_encoder, "must be frozen or shared");
-  if (!o.ti_encoder.empty() && o.stage != 2)
-    throw core::ConfigError(src, "--ti-encoder", o.ti_encoder, "is a stage-2 choice");
-  if (o.tc_init != "stage1" && o.tc_init != "fresh")
-    throw core::ConfigError(src, "--tc-init", o.tc_init, "must be stage1 or fresh");
-  if (o.tc_init == "fresh" && (o.stage != 2 || o.ti_encoder == "shared"))
-    throw core::ConfigError(src, "--tc-init", o.tc_init,
-                            "is a stage-2 choice with --ti-encoder frozen");
-  for (const auto& [key, v] :
-       {std::pair{"--tc-queries", o.tc_queries}, {"--tc-codes", o.tc_codes}}) {
-    if (v < 0) throw core::ConfigError(src, key, std::to_string(v), "must be >= 0");
-    if (v > 0 && o.stage != 2)
-      throw core::ConfigError(src, key, std::to_string(v), "is a stage-2 size");
-  }
-  if (o.variant == "genie" && o.stage == 2)
-    throw core::ConfigError(src, "--variant", o.variant, "the Genie-style model has one stage");
-  if (o.stage == 2 && !o.backbone.empty())
-    throw core::ConfigError(src, "--backbone", o.backbone, "stage 2 uses the stage-1 backbone");
-  if (o.stage == 2 && o.init.empty() && !o.resume)
-    throw core::ConfigError(src, "--init", "", "stage 2 starts from a stage-1 --out folder");
-  for (const auto& [key, v] : {std::pair{"--steps", o.steps},
-                               {"--batch", o.batch},
-                               {"--log-every", o.log_every},
-                               {"--checkpoint-every", o.checkpoint_every}}) {
-    if (v < 1) throw core::ConfigError(src, key, std::to_string(v), "must be >= 1");
-  }
-  if (!(o.lr > 0)) throw core::ConfigError(src, "--lr", std::to_string(o.lr), "must be > 0");
-  if (o.threads < 1)
-    throw core::ConfigError(src, "--threads", std::to_string(o.threads), "must be >= 1");
-  for (const std::string& f : o.data)
-    if (!fs::exists(f)) throw core::ConfigError(src, "--data", f, "no such file");
-}
 
 // A stage 2 or a resumed run keeps its model's sizes; a size flag that disagrees is refused.
 void AdoptSizes(const LamOptions& m, TrainLamOptions* o) {
@@ -167,7 +100,7 @@ std::unique_ptr<Backbone> PretrainBackbone(const PairDataset& data, const TrainL
   return MakeBackbone(ae->encoder());
 }
 
-// Code histogram of a log window.
+// The step a checkpoint was saved at.
 int64_t ReadStep(const fs::path& path) {
   std::ifstream in(path);
   int64_t step = 0;
@@ -202,29 +135,6 @@ void PlotLosses(const fs::path& out) {
     used.series.push_back({"stage 2", c[0], c[8]});
   }
   WritePlot((out / "losses.png").string(), {loss, ppl, used});
-}
-
-// The run's settings; `anyact label` reads the frame window from it.
-void WriteConfig(const TrainLamOptions& o, const std::string& init, const fs::path& path) {
-  std::ofstream out(path);
-  out << "stage: " << o.stage << "\nvariant: " << o.variant << "\ntarget: " << o.target
-      << "\nwindow_s: " << o.window_s << "\nnav_rate_hz: " << o.nav_rate_hz
-      << "\nstride: " << o.stride << "\nsteps: " << o.steps << "\nbatch: " << o.batch
-      << "\nlr: " << o.lr << "\nlr_schedule: " << o.lr_schedule << "\nwarmup: " << o.warmup
-      << "\nseed: " << o.seed << "\nmodel_dim: " << o.model_dim << "\nblocks: " << o.blocks
-      << "\nheads: " << o.heads << "\nqueries: " << o.queries << "\ncodes: " << o.codes;
-  if (o.stage == 2) {
-    out << "\ntc_queries: " << o.tc_queries << "\ntc_codes: " << o.tc_codes;
-  }
-  out << "\nti_encoder: "
-      << (o.stage != 2           ? "none"
-          : o.ti_encoder.empty() ? "frozen"
-                                 : o.ti_encoder)
-      << "\ntc_init: " << (o.stage == 2 ? o.tc_init : "none");
-  if (!init.empty()) out << "\ninit: \"" << init << '"';
-  out << "\ndata:\n";
-  for (const std::string& f : o.data) out << "  - \"" << f << "\"\n";
-  if (!out) throw core::RuntimeError(path.string() + ": cannot write");
 }
 
 // Every pair's stage-1 code ids from a frozen_ti_encoder model's frozen copy, in pair order.
@@ -271,7 +181,7 @@ int Run(TrainLamOptions o) {
   const std::string init_folder = resuming       ? ReadInitFolder(out.string())
                                   : o.stage != 2 ? std::string()
                                                  : fs::absolute(init).lexically_normal().string();
-  WriteConfig(o, init_folder, out / "train_config.yaml");
+  WriteTrainConfig(o, init_folder, out / "train_config.yaml");
   const bool pixels = earlier ? earlier->options().target_dim > 0 : o.target == "pixels";
 
   // The backbone decides the frame size. Stage 2 and a resumed run keep the folder's backbone
@@ -477,56 +387,7 @@ void RegisterTrainLam(CLI::App& app) {
   if (!train) train = app.add_subcommand("train", "Train models")->require_subcommand(1);
   auto o = std::make_shared<TrainLamOptions>();
   auto* sub = train->add_subcommand("lam", "Train the latent action model (stage 1 or 2)");
-  sub->add_option("--stage", o->stage, "1: language-conditioned; 2: task-centric")->required();
-  sub->add_option("--variant", o->variant, "univla or genie (one stage, no language)")
-      ->capture_default_str();
-  sub->add_option("--target", o->target, "features (the paper) or pixels (the ablation)")
-      ->capture_default_str();
-  sub->add_option("--ti-encoder", o->ti_encoder,
-                  "stage 2: frozen (default: the TI tokens stay the stage-1 model's) or shared "
-                  "(one encoder retrained for both codebooks, as the paper's code)");
-  sub->add_option("--tc-init", o->tc_init,
-                  "stage 2 with the frozen TI encoder: the TC encoder and decoder start from "
-                  "stage1's weights or fresh")
-      ->capture_default_str();
-  sub->add_option("--data", o->data, "HDF5 datasets (frames and instructions)")->required();
-  sub->add_option("--out", o->out, "output folder")->required();
-  sub->add_option("--init", o->init, "stage 2: the stage-1 output folder");
-  sub->add_option("--backbone", o->backbone, "patch backbone file (ours or TorchScript)");
-  sub->add_option("--steps", o->steps, "training steps")->capture_default_str();
-  sub->add_option("--batch", o->batch, "frame pairs per step")->capture_default_str();
-  sub->add_option("--lr", o->lr, "AdamW learning rate")->capture_default_str();
-  sub->add_option("--warmup", o->warmup, "linear warm-up steps")->capture_default_str();
-  sub->add_option("--lr-schedule", o->lr_schedule,
-                  "after the warm-up: constant, or cosine down to a tenth of --lr at --steps")
-      ->check(CLI::IsMember(std::vector<std::string>(std::begin(LrSchedule::kKindNames),
-                                                     std::end(LrSchedule::kKindNames))))
-      ->capture_default_str();
-  sub->add_option("--seed", o->seed, "torch seed")->capture_default_str();
-  sub->add_option("--backbone-steps", o->backbone_steps, "backbone pretraining steps")
-      ->capture_default_str();
-  sub->add_option("--window", o->window_s, "seconds between the frames of a pair")
-      ->capture_default_str();
-  sub->add_option("--nav-rate", o->nav_rate_hz, "steps per second of the discrete navigation agent")
-      ->capture_default_str();
-  sub->add_option("--stride", o->stride, "frames between consecutive pairs")->capture_default_str();
-  sub->add_option("--model-dim", o->model_dim, "transformer width")->capture_default_str();
-  sub->add_option("--blocks", o->blocks, "encoder and decoder blocks")->capture_default_str();
-  sub->add_option("--heads", o->heads, "attention heads")->capture_default_str();
-  sub->add_option("--queries", o->queries, "action tokens per codebook")->capture_default_str();
-  sub->add_option("--codes", o->codes, "codes per codebook")->capture_default_str();
-  sub->add_option("--tc-queries", o->tc_queries,
-                  "stage 2: task-centric tokens (default: as many as stage 1's)");
-  sub->add_option("--tc-codes", o->tc_codes,
-                  "stage 2: task-centric codes (default: as many as stage 1's)");
-  sub->add_option("--dead-after", o->dead_after, "idle batches before a code restarts")
-      ->capture_default_str();
-  sub->add_option("--log-every", o->log_every, "steps per CSV row")->capture_default_str();
-  sub->add_option("--checkpoint-every", o->checkpoint_every, "steps per checkpoint")
-      ->capture_default_str();
-  sub->add_flag("--resume", o->resume, "continue from --out's checkpoint");
-  sub->add_option("--threads", o->threads, "BLAS threads")->capture_default_str();
-  sub->add_flag("!--no-probe", o->probe, "skip the probe table at the end (lam probe makes one)");
+  AddTrainLamOptions(sub, o.get());
   SetAction(sub, [o, sub] {
     for (const SizeFlag& f : kSizeFlags)
       if (sub->count(f.flag) > 0) o->given.insert(f.flag);
