@@ -3,7 +3,7 @@
 // lam` ends with), beside the backbone's feature change as the reference. Compare folders
 // (task-centric, task-irrelevant, Genie-style, pixel targets) on the same data. --policy adds
 // the policy path of learning/lam/policy_probe.h: how well a linear policy's predicted tokens
-// decode to actions.
+// decode to actions; --history gives that policy one step of history tokens too.
 
 #include <algorithm>
 #include <cstdint>
@@ -26,10 +26,11 @@ using namespace anyact::learning::lam;
 struct LamProbeOptions {
   std::vector<std::string> lams, data;
   int stride = 1, threads = 2;
-  int folds = 1;        // held-out folds averaged (1 in 5 episodes held out in each)
-  bool dims = false;    // a table of each action dimension's R^2 too
-  bool pairs = false;   // the token probes also read each two slots' joint code
-  bool policy = false;  // the policy path: tokens predicted from o_t and words, then decoded
+  int folds = 1;         // held-out folds averaged (1 in 5 episodes held out in each)
+  bool dims = false;     // a table of each action dimension's R^2 too
+  bool pairs = false;    // the token probes also read each two slots' joint code
+  bool policy = false;   // the policy path: tokens predicted from o_t and words, then decoded
+  bool history = false;  // a second policy path whose policy also reads the tokens before
 };
 
 // What the reference probes read: each episode's pair interval and backbone features. Folders
@@ -54,12 +55,14 @@ int Run(const LamProbeOptions& o) {
     throw core::ConfigError("lam probe", "--folds", std::to_string(o.folds),
                             "must be in [1, " + std::to_string(po.holdout_every) + "]");
   }
+  if (o.history && !o.policy)
+    throw core::ConfigError("lam probe", "--history", "true", "is a choice of --policy");
   if (o.pairs)
     std::printf("Token probes: one-hots of each token and of each two tokens' joint code.\n");
   if (o.folds > 1)
     std::printf("Scores: the mean of %d folds, each holding out 1 episode in %d.\n", o.folds,
                 po.holdout_every);
-  SummaryRows summary, policy;
+  SummaryRows summary, policy, with_history;
   std::vector<uint64_t> keys;  // of the pairs whose references are in the summary
   std::map<uint64_t, torch::Tensor> policy_inputs;  // by the same key
   for (size_t i = 0; i < o.lams.size(); ++i) {
@@ -94,6 +97,13 @@ int Run(const LamProbeOptions& o) {
       const bool direct = new_pairs && &row == &paths.back();
       policy.emplace_back(direct ? "- (pairs of " + dir + ")" : dir, row);
     }
+    if (!o.history) continue;
+    ProbeOptions ph = po;
+    ph.history = true;
+    for (const ProbeRow& row :
+         ProbePolicyPaths(labelled.data, inputs->second,
+                          TokenSets(labelled.labels, lam.model->options()), ph, false))
+      with_history.emplace_back(dir, row);
   }
   for (auto* rows : {&summary, &policy}) {
     if (keys.size() == 1) {
@@ -119,6 +129,14 @@ int Run(const LamProbeOptions& o) {
                  [](const auto& mr) { return !mr.first.starts_with("-"); });
     std::printf("\n## Policy path: share of token slots predicted right (most common code's)\n%s",
                 TokenAccuracyTable(tokens).c_str());
+  }
+  if (o.history) {
+    std::printf(
+        "\n## Policy path with one step of history: the policy also reads each set's own tokens "
+        "of (o_t-k, o_t)\n%s",
+        ProbeSummary(with_history).c_str());
+    std::printf("\n## Policy path with history: share of token slots predicted right\n%s",
+                TokenAccuracyTable(with_history).c_str());
   }
   return 0;
 }
@@ -147,6 +165,9 @@ void RegisterLamProbe(CLI::App* lam) {
   sub->add_flag("--policy", o->policy,
                 "also the policy path: each token set predicted from o_t and the instruction by a "
                 "linear policy, then decoded to actions (a stand-in for the paper's Table III)");
+  sub->add_flag("--history", o->history,
+                "with --policy: a second policy path whose policy also reads each set's own "
+                "tokens of the pair before, (o_t-k, o_t), as UniVLA's prompt carries");
   SetAction(sub, [o] { return Run(*o); });
 }
 

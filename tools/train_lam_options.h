@@ -45,6 +45,6 @@ void Validate(const TrainLamOptions& o);
 
 // The run's settings; `anyact label` reads the frame window from it.
 void WriteTrainConfig(const TrainLamOptions& o, const std::string& init,
-                 const std::filesystem::path& path);
+                      const std::filesystem::path& path);
 
 }  // namespace anyact::tools

@@ -1,6 +1,8 @@
 #include "learning/lam/policy_probe.h"
 
 #include <algorithm>
+#include <map>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -43,7 +45,28 @@ double MajorityShare(const torch::Tensor& train, const torch::Tensor& test) {
   return sum / static_cast<double>(train.size(1));
 }
 
+// The policy's history input: per slot, a one-hot of the code the pair before got (rows
+// without one read 0), each column standardised as the other inputs.
+torch::Tensor HistoryInputs(const SlotCodes& s, const torch::Tensor& previous) {
+  const torch::Tensor has = previous.ge(0).to(torch::kDouble).unsqueeze(1);
+  const torch::Tensor h = SlotTargets(s, previous.clamp_min(0)) * has;
+  return (h - h.mean(0)) / h.std(0).clamp_min(1e-9);
+}
+
 }  // namespace
+
+torch::Tensor PreviousPairs(const PairDataset& data) {
+  std::map<std::pair<int, int>, int64_t> by_later;  // (episode, t + k) -> pair
+  for (int64_t p = 0; p < data.num_pairs(); ++p)
+    by_later[{data.EpisodeOf(p), data.FramesOf(p).second}] = p;
+  torch::Tensor previous = torch::full({data.num_pairs()}, -1, torch::kInt64);
+  auto at = previous.accessor<int64_t, 1>();
+  for (int64_t p = 0; p < data.num_pairs(); ++p) {
+    const auto it = by_later.find({data.EpisodeOf(p), data.FramesOf(p).first});
+    if (it != by_later.end()) at[p] = it->second;
+  }
+  return previous;
+}
 
 torch::Tensor PolicyInputs(const PairDataset& data) {
   const torch::Tensor features = FeatureMatrix(data, FeatureInput::kCurrent);
@@ -73,6 +96,11 @@ std::vector<ProbeRow> ProbePolicyPaths(const PairDataset& data, const torch::Ten
     tokens.push_back(set.tokens.to(torch::kInt64));
     slots.push_back(Localise(tokens.back()));
   }
+  std::vector<torch::Tensor> history;  // per set, with options.history
+  if (options.history) {
+    const torch::Tensor previous = PreviousPairs(data);
+    for (const SlotCodes& sc : slots) history.push_back(HistoryInputs(sc, previous));
+  }
   // Dense inputs: one unit of shrinkage per column, as the feature references.
   const double dense_ridge = std::max(options.ridge, static_cast<double>(inputs.size(1)));
   const FoldRows rows = OverFolds(options, [&](const ProbeOptions& one) {
@@ -80,15 +108,25 @@ std::vector<ProbeRow> ProbePolicyPaths(const PairDataset& data, const torch::Ten
     for (const EmbodimentSplit& s : SplitPairs(data, one)) {
       const torch::Tensor train = Ids(s.train), test = Ids(s.test);
       const torch::Tensor ptr = inputs.index_select(0, train), pte = inputs.index_select(0, test);
-      // One solve for every set's classifier: their targets side by side.
-      std::vector<torch::Tensor> targets;
+      std::vector<torch::Tensor> targets, scores;
       for (const SlotCodes& sc : slots) targets.push_back(SlotTargets(sc, train));
-      const torch::Tensor scores = pte.matmul(Ridge(ptr, torch::cat(targets, 1), dense_ridge));
-      int64_t at = 0;
+      if (history.empty()) {
+        // One solve for every set's classifier: their targets side by side.
+        const torch::Tensor all = pte.matmul(Ridge(ptr, torch::cat(targets, 1), dense_ridge));
+        int64_t at = 0;
+        for (const torch::Tensor& t : targets) {
+          scores.push_back(all.slice(1, at, at + t.size(1)));
+          at += t.size(1);
+        }
+      }
+      for (size_t i = 0; i < history.size(); ++i) {
+        const torch::Tensor xtr = torch::cat({ptr, history[i].index_select(0, train)}, 1);
+        const torch::Tensor xte = torch::cat({pte, history[i].index_select(0, test)}, 1);
+        const double r = std::max(options.ridge, static_cast<double>(xtr.size(1)));
+        scores.push_back(xte.matmul(Ridge(xtr, targets[i], r)));
+      }
       for (size_t i = 0; i < sets.size(); ++i) {
-        const int64_t w = targets[i].size(1);
-        const torch::Tensor predicted = SlotArgmax(slots[i], scores.slice(1, at, at + w));
-        at += w;
+        const torch::Tensor predicted = SlotArgmax(slots[i], scores[i]);
         const torch::Tensor truth = tokens[i].index_select(0, test);
         const torch::Tensor fitted = tokens[i].index_select(0, train);
         // The decoder learns what each true token means; it is scored on the policy's tokens.

@@ -28,9 +28,15 @@ namespace anyact::learning::lam {
 // word (present or not, standardised) and a bias column.
 torch::Tensor PolicyInputs(const PairDataset& data);
 
+// Per pair, the pair whose later frame is its earlier one, (o_t-k, o_t) in the same episode,
+// or -1 where there is none (an episode's first k frames).
+torch::Tensor PreviousPairs(const PairDataset& data);
+
 // One row per token set, in order, then (with direct) "o_t + words (direct)": the same inputs
 // fitted to the actions themselves, which no token set can beat with a linear policy. Each
 // token row's results hold the action score through the predicted tokens and their accuracy.
+// With options.history each set's policy also reads the set's tokens of PreviousPairs (true
+// labels, as in training; an episode's first pairs read none), one solve per set.
 std::vector<ProbeRow> ProbePolicyPaths(const PairDataset& data, const torch::Tensor& inputs,
                                        const std::vector<TokenSet>& sets,
                                        const ProbeOptions& options = {}, bool direct = true);

@@ -46,6 +46,9 @@ struct ProbeOptions {
   // Token probes only: also a one-hot of the joint code of every two token slots, so the probe
   // can read an action that two tokens hold together (a one-hot linear probe adds their effects).
   bool pairs = false;
+  // Policy path only (policy_probe.h): the policy also sees each token set's own tokens of the
+  // pair before, (o_t-k, o_t), as UniVLA's policy prompt carries one step of history actions.
+  bool history = false;
   void Validate() const;  // throws core::ConfigError naming the key and value
 };
 

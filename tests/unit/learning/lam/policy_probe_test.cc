@@ -1,6 +1,7 @@
 // The policy path: tokens that split an action into codes by chance motion read as well as
 // plain action tokens in the token probe, but a policy that cannot foresee the split predicts
-// them wrong, and their decoded actions score below the plain tokens'.
+// them wrong, and their decoded actions score below the plain tokens'. With history, a policy
+// predicts tokens that persist from one pair to the next.
 
 #include "learning/lam/policy_probe.h"
 
@@ -73,6 +74,61 @@ TEST(PolicyProbeTest, TokensSplitByUnforeseeableMotionDecodeWorseThroughAPolicy)
                 fmt::format("| m | split | {:.3f} ({:.3f}) |", s.token_accuracy, s.token_baseline)),
             std::string::npos)
       << table;
+  std::filesystem::remove(path);
+}
+
+TEST(PolicyProbeTest, HistoryTokensLetAPolicyPredictTokensThatPersist) {
+  const std::string path = ::testing::TempDir() + "anyact_policy_history.hdf5";
+  std::mt19937 rng(11);
+  {
+    auto w = DatasetWriter::Create(path);
+    for (int i = 0; i < 20; ++i) {
+      // One instruction and black frames; the action keeps its last value 9 steps in 10.
+      Demo d = MakeDemo("planar_nav", 5, 41, i);
+      d.instruction = "go";
+      for (size_t t = 0; t < d.actions.size(); ++t) {
+        const bool keep = t > 0 && std::bernoulli_distribution(0.9)(rng);
+        d.actions[t] = keep ? d.actions[t - 1]
+                            : static_cast<float>(std::uniform_int_distribution<int>(0, 2)(rng));
+      }
+      w.Write(d);
+    }
+  }
+  PairDataset data = PairDataset::Load({path}, FramePairParams{}, 4);
+  MeanPixelBackbone backbone;
+  data.ComputeFeatures(backbone);
+  const torch::Tensor previous = PreviousPairs(data);
+  ASSERT_EQ(previous.size(0), data.num_pairs());
+  int64_t firsts = 0;
+  auto tokens = torch::zeros({data.num_pairs(), 1}, torch::kInt64);
+  for (int64_t p = 0; p < data.num_pairs(); ++p) {
+    const int64_t q = previous[p].item<int64_t>();
+    if (q < 0) {
+      ++firsts;
+      EXPECT_EQ(data.FramesOf(p).first, 0);
+    } else {
+      EXPECT_EQ(data.EpisodeOf(q), data.EpisodeOf(p));
+      EXPECT_EQ(data.FramesOf(q).second, data.FramesOf(p).first);
+    }
+    const LamEpisode& e = data.episodes()[data.EpisodeOf(p)];
+    tokens[p][0] = static_cast<int64_t>(e.actions[data.FramesOf(p).first][0].item<float>());
+  }
+  EXPECT_EQ(firsts, 20);  // k = 1 for a discrete agent: only each episode's first pair
+
+  ProbeOptions cv;
+  cv.folds = 5;
+  const auto plain = ProbePolicyPaths(data, PolicyInputs(data), {{"a", tokens, 16}}, cv, false);
+  cv.history = true;
+  const auto with = ProbePolicyPaths(data, PolicyInputs(data), {{"a", tokens, 16}}, cv, false);
+  ASSERT_EQ(plain.size(), 1u);
+  ASSERT_EQ(with.size(), 1u);
+  const ProbeResult &p = plain[0].results.at(0), &h = with[0].results.at(0);
+  // Without history the policy sees nothing that tells the action; with it, the last token is
+  // right 9 times in 10 plus a third of the rest.
+  EXPECT_LT(p.token_accuracy, 0.5);
+  EXPECT_GT(h.token_accuracy, 0.85);
+  EXPECT_GT(h.score, p.score + 0.3);
+  EXPECT_EQ(h.test_pairs, p.test_pairs);
   std::filesystem::remove(path);
 }
 
