@@ -178,7 +178,7 @@ TEST_F(LamToolsTest, ProbeComparesFoldersOnTheSameData) {
   ASSERT_EQ(Run(Train("2", "probe2f", {"--init", dir_ + "/probe1", "--ti-encoder", "frozen"})), 0)
       << Slurp(last_log_);
   ASSERT_EQ(Run({"lam", "probe", "--lam", dir_ + "/probe1", dir_ + "/probe_genie",
-                 dir_ + "/probe2f", "--data", File("arm7"), File("hand"), "--policy"}),
+                 dir_ + "/probe2f", "--data", File("arm7"), File("hand"), "--policy", "--history"}),
             0)
       << Slurp(last_log_);
   const std::string log = Slurp(last_log_);
@@ -214,6 +214,17 @@ TEST_F(LamToolsTest, ProbeComparesFoldersOnTheSameData) {
   const size_t accuracy = log.find("## Policy path: share of token slots", policy);
   ASSERT_NE(accuracy, std::string::npos) << log;
   EXPECT_NE(log.find("/probe2f | TI + TC |", accuracy), std::string::npos) << log;
+  // --history: the same rows again, the policy reading the tokens before; no direct row.
+  const size_t history = log.find("## Policy path with one step of history", accuracy);
+  ASSERT_NE(history, std::string::npos) << log;
+  EXPECT_NE(log.find("/probe2f | TC (stage 2) |", history), std::string::npos) << log;
+  EXPECT_EQ(log.find("(direct)", history), std::string::npos) << log;
+  EXPECT_NE(log.find("## Policy path with history: share of token slots", history),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(Run({"lam", "probe", "--lam", dir_ + "/probe1", "--data", File("arm7"), "--history"}),
+            2);
+  EXPECT_NE(Slurp(last_log_).find("--history"), std::string::npos) << Slurp(last_log_);
 
   // lam curves: the stage 2 is drawn after its stage 1's 6 steps, the Genie run from 0.
   const std::string png = dir_ + "/curves.png";
