@@ -90,9 +90,9 @@ int Run(const LamProbeOptions& o) {
     // The policy's inputs depend on the pairs only, and the direct fit is printed once per set.
     auto [inputs, added] = policy_inputs.try_emplace(key);
     if (added) inputs->second = PolicyInputs(labelled.data);
+    const std::vector<TokenSet> sets = TokenSets(labelled.labels, lam.model->options());
     const std::vector<ProbeRow> paths =
-        ProbePolicyPaths(labelled.data, inputs->second,
-                         TokenSets(labelled.labels, lam.model->options()), po, new_pairs);
+        ProbePolicyPaths(labelled.data, inputs->second, sets, po, new_pairs);
     for (const ProbeRow& row : paths) {
       const bool direct = new_pairs && &row == &paths.back();
       policy.emplace_back(direct ? "- (pairs of " + dir + ")" : dir, row);
@@ -100,9 +100,7 @@ int Run(const LamProbeOptions& o) {
     if (!o.history) continue;
     ProbeOptions ph = po;
     ph.history = true;
-    for (const ProbeRow& row :
-         ProbePolicyPaths(labelled.data, inputs->second,
-                          TokenSets(labelled.labels, lam.model->options()), ph, false))
+    for (const ProbeRow& row : ProbePolicyPaths(labelled.data, inputs->second, sets, ph, false))
       with_history.emplace_back(dir, row);
   }
   for (auto* rows : {&summary, &policy}) {
