@@ -7,9 +7,15 @@ actions_recorded: true
 joints: 5
 action_space:
   type: joint_delta           # one delta per joint, gripper
-  dim: 6
-  joint_scale_rad: 0.1
-  gripper: [-1 open, +1 closed]
+  # Each command is clipped to [low, high]; command x scale is its motion per step, in unit.
+  dimensions:
+    - {name: j1, unit: rad, low: -1, high: 1, scale: 0.1}
+    - {name: j2, unit: rad, low: -1, high: 1, scale: 0.1}
+    - {name: j3, unit: rad, low: -1, high: 1, scale: 0.1}
+    - {name: j4, unit: rad, low: -1, high: 1, scale: 0.1}
+    - {name: j5, unit: rad, low: -1, high: 1, scale: 0.1}
+    - {name: gripper, unit: "1", low: -1, high: 1}          # -1 open, +1 closed
+  chunk_size: 8               # 0.64 s at 12.5 Hz
 control_rate_hz: 12.5
 camera:
   name: rightview             # front right

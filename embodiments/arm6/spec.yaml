@@ -6,10 +6,14 @@ actions_recorded: true
 joints: 6
 action_space:
   type: delta_position_yaw    # dpos(3), dyaw, gripper
-  dim: 5
-  position_scale_m: 0.06
-  rotation_scale_rad: 0.4
-  gripper: [-1 open, +1 closed]
+  # Each command is clipped to [low, high]; command x scale is its motion per step, in unit.
+  dimensions:
+    - {name: dx, unit: m, low: -1, high: 1, scale: 0.06}
+    - {name: dy, unit: m, low: -1, high: 1, scale: 0.06}
+    - {name: dz, unit: m, low: -1, high: 1, scale: 0.06}
+    - {name: dyaw, unit: rad, low: -1, high: 1, scale: 0.4}
+    - {name: gripper, unit: "1", low: -1, high: 1}          # -1 open, +1 closed
+  chunk_size: 6               # 0.6 s at 10 Hz
 control_rate_hz: 10
 camera:
   name: leftview              # high on the robot's left

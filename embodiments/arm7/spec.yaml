@@ -6,10 +6,16 @@ actions_recorded: true
 joints: 7
 action_space:
   type: delta_pose            # robosuite OSC_POSE: dpos(3), axis-angle(3), gripper
-  dim: 7
-  position_scale_m: 0.05
-  rotation_scale_rad: 0.5
-  gripper: [-1 open, +1 closed]
+  # Each command is clipped to [low, high]; command x scale is its motion per step, in unit.
+  dimensions:
+    - {name: dx, unit: m, low: -1, high: 1, scale: 0.05}
+    - {name: dy, unit: m, low: -1, high: 1, scale: 0.05}
+    - {name: dz, unit: m, low: -1, high: 1, scale: 0.05}
+    - {name: rx, unit: rad, low: -1, high: 1, scale: 0.5}   # axis-angle
+    - {name: ry, unit: rad, low: -1, high: 1, scale: 0.5}
+    - {name: rz, unit: rad, low: -1, high: 1, scale: 0.5}
+    - {name: gripper, unit: "1", low: -1, high: 1}          # -1 open, +1 closed
+  chunk_size: 12              # UniVLA's LIBERO chunk: 0.6 s at 20 Hz
 control_rate_hz: 20
 camera:
   name: agentview             # in front of the table, facing the robot

@@ -7,10 +7,14 @@ actions_recorded: false       # recorded for probes, never used for policy train
 joints: 4                     # three slides and a yaw hinge
 action_space:
   type: delta_position_yaw
-  dim: 5
-  position_scale_m: 0.05
-  rotation_scale_rad: 0.5
-  gripper: [-1 open, +1 closed]
+  # Each command is clipped to [low, high]; command x scale is its motion per step, in unit.
+  dimensions:
+    - {name: dx, unit: m, low: -1, high: 1, scale: 0.05}
+    - {name: dy, unit: m, low: -1, high: 1, scale: 0.05}
+    - {name: dz, unit: m, low: -1, high: 1, scale: 0.05}
+    - {name: dyaw, unit: rad, low: -1, high: 1, scale: 0.5}
+    - {name: gripper, unit: "1", low: -1, high: 1}          # -1 open, +1 closed
+  chunk_size: 12              # 0.6 s at 20 Hz
 control_rate_hz: 20
 camera:
   name: handview              # behind and to the right
