@@ -1,0 +1,47 @@
+#pragma once
+// An embodiment's action decoder (UniVLA section III-C, at this project's scale): attention
+// pooling of the policy's visual embeddings gives a query that attends over the 4 latent-action
+// embeddings; a linear layer maps the result to the robot's chunk. Continuous robots get tanh
+// outputs in [-1, 1] (L1 loss in training); discrete ones logits per step and class
+// (cross-entropy). Include only where libtorch is wanted.
+
+#include <cstdint>
+#include <string>
+
+#include <torch/torch.h>
+
+namespace anyact::learning::decoders {
+
+struct DecoderOptions {
+  int64_t embed_dim = 64;  // d of the policy's embeddings
+  int64_t heads = 4;
+  int64_t hidden = 128;
+  int64_t chunk_size = 12;
+  int64_t action_dim = 7;   // continuous: values per step; discrete: 1
+  int64_t num_classes = 0;  // discrete: classes per step; 0 for continuous actions
+  void Validate() const;    // throws core::ConfigError naming the key and value
+  bool discrete() const { return num_classes > 0; }
+};
+
+class LatentDecoderImpl : public torch::nn::Module {
+ public:
+  explicit LatentDecoderImpl(const DecoderOptions& options);
+  // visual: B x P x d, actions: B x N x d. Continuous: B x chunk x action_dim in [-1, 1];
+  // discrete: logits B x chunk x classes.
+  torch::Tensor forward(const torch::Tensor& visual, const torch::Tensor& actions);
+  const DecoderOptions& options() const { return options_; }
+
+ private:
+  DecoderOptions options_;
+  torch::Tensor pool_query_;  // 1 x d
+  torch::nn::MultiheadAttention visual_pool_{nullptr}, action_attend_{nullptr};
+  torch::nn::LayerNorm norm_{nullptr};
+  torch::nn::Sequential head_{nullptr};
+};
+TORCH_MODULE(LatentDecoder);
+
+void SaveDecoder(LatentDecoder& decoder, const std::string& path);
+// Throws core::RuntimeError naming the path.
+LatentDecoder LoadDecoder(const std::string& path);
+
+}  // namespace anyact::learning::decoders

@@ -1,0 +1,81 @@
+#include "learning/decoders/torch_decoder.h"
+
+#include "core/error.h"
+#include "learning/decoders/latent_decoder.h"
+#include "learning/policy/model_folder.h"
+
+namespace anyact::learning::decoders {
+namespace {
+
+namespace sdk = embodiments::sdk;
+
+void Expect(int64_t got, int64_t want, const std::string& file, const char* key) {
+  if (got != want)
+    throw core::ConfigError(file, key, std::to_string(got),
+                            "the embodiment's spec.yaml says " + std::to_string(want));
+}
+
+class TorchDecoder final : public sdk::Decoder {
+ public:
+  TorchDecoder(LatentDecoder net, const sdk::EmbodimentSpec& spec, std::string version)
+      : net_(std::move(net)), spec_(spec), version_(std::move(version)) {}
+
+  sdk::ActionChunk Decode(const sdk::LatentReply& reply) override {
+    torch::NoGradGuard no_grad;
+    const auto& o = net_->options();
+    if (reply.embed_dim != o.embed_dim ||
+        reply.action_embeddings.size() != size_t(sdk::kNumLatentTokens) * o.embed_dim ||
+        reply.visual_embeddings.size() != size_t(reply.num_visual) * o.embed_dim)
+      throw core::ConfigError(
+          "decoder " + spec_.name, "embed_dim", std::to_string(reply.embed_dim),
+          "the reply does not fit a decoder of d=" + std::to_string(o.embed_dim));
+    const torch::Tensor visual =
+        torch::from_blob(const_cast<float*>(reply.visual_embeddings.data()),
+                         {1, reply.num_visual, o.embed_dim}, torch::kFloat);
+    const torch::Tensor actions =
+        torch::from_blob(const_cast<float*>(reply.action_embeddings.data()),
+                         {1, sdk::kNumLatentTokens, o.embed_dim}, torch::kFloat);
+    const torch::Tensor y = net_->forward(visual, actions)[0];
+    sdk::ActionChunk chunk;
+    chunk.chunk_size = int(o.chunk_size);
+    chunk.action_dim = spec_.action_dim();
+    if (o.discrete()) {
+      const torch::Tensor ids = y.argmax(-1).to(torch::kFloat);
+      chunk.values.assign(ids.data_ptr<float>(), ids.data_ptr<float>() + ids.numel());
+      return chunk;
+    }
+    const torch::Tensor c = y.contiguous();
+    chunk.values.assign(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+    for (size_t i = 0; i < chunk.values.size(); ++i) {
+      const auto& dim = spec_.actions[i % spec_.actions.size()];
+      chunk.values[i] = float(dim.low + (chunk.values[i] + 1.0) * 0.5 * (dim.high - dim.low));
+    }
+    return chunk;
+  }
+  std::string version() const override { return version_; }
+
+ private:
+  LatentDecoder net_;
+  sdk::EmbodimentSpec spec_;
+  std::string version_;
+};
+
+}  // namespace
+
+std::unique_ptr<sdk::Decoder> LoadTorchDecoder(const std::string& models_dir,
+                                               const sdk::EmbodimentSpec& spec) {
+  const policy::ModelManifest m = policy::ReadManifest(models_dir);
+  const std::string file = m.DecoderPath(spec.name);
+  LatentDecoder net = LoadDecoder(file);
+  const auto& o = net->options();
+  Expect(o.chunk_size, spec.chunk_size, file, "chunk_size");
+  if (spec.discrete()) {
+    Expect(o.num_classes, int64_t(spec.discrete_actions.size()), file, "num_classes");
+  } else {
+    Expect(o.action_dim, spec.action_dim(), file, "action_dim");
+    Expect(o.num_classes, 0, file, "num_classes");
+  }
+  return std::make_unique<TorchDecoder>(std::move(net), spec, m.version + "/" + spec.name);
+}
+
+}  // namespace anyact::learning::decoders
