@@ -104,3 +104,14 @@ add_executable(mujoco_arm_bench bench/mujoco_arm_bench.cc)
 target_link_libraries(mujoco_arm_bench PRIVATE anyact_mujoco_arm benchmark::benchmark)
 set_target_properties(mujoco_arm_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 anyact_warnings(mujoco_arm_bench)
+
+add_subdirectory(unit/embodiments)
+add_subdirectory(unit/policy_server)
+add_subdirectory(unit/sim_clients/environments)
+
+anyact_test(tools_launch_test
+  SOURCES integration/tools/launch_test.cc
+  LIBS anyact_test_samples
+  LABELS integration TIMEOUT 900)
+target_compile_definitions(tools_launch_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
+add_dependencies(tools_launch_test anyact)

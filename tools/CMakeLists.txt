@@ -8,3 +8,7 @@ anyact_warnings(anyact)
 target_sources(anyact PRIVATE train_lam.cc train_lam_options.cc label.cc lam_inspect.cc lam_probe.cc lam_curves.cc
   line_plot.cc)
 target_link_libraries(anyact PRIVATE anyact_lam)
+# The distributed system's verbs: the server, a robot client, models folders, launch files.
+target_sources(anyact PRIVATE serve.cc client.cc top.cc models_init.cc launch.cc launch_file.cc)
+target_link_libraries(anyact PRIVATE anyact_policy_server anyact_sdk anyact_robots anyact_decoders anyact_policy
+                      yaml-cpp)

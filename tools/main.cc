@@ -22,6 +22,11 @@ int main(int argc, char** argv) {
   anyact::tools::RegisterTrainLam(app);
   anyact::tools::RegisterLabel(app);
   anyact::tools::RegisterLamInspect(app);
+  anyact::tools::RegisterServe(app);
+  anyact::tools::RegisterClient(app);
+  anyact::tools::RegisterModels(app);
+  anyact::tools::RegisterLaunch(app);
+  anyact::tools::RegisterTop(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

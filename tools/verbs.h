@@ -24,6 +24,11 @@ void RegisterLabel(CLI::App& app);
 void RegisterLamInspect(CLI::App& app);
 void RegisterLamProbe(CLI::App* lam);
 void RegisterLamCurves(CLI::App* lam);
+void RegisterServe(CLI::App& app);
+void RegisterClient(CLI::App& app);
+void RegisterModels(CLI::App& app);
+void RegisterLaunch(CLI::App& app);
+void RegisterTop(CLI::App& app);
 
 // The program's own command line (from /proc/self/cmdline), for verbs that re-run themselves
 // as workers.

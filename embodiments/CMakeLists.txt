@@ -1,0 +1,26 @@
+# Embodiments: the spec loader (one home per robot), the SDK's pure logic and runner, and one
+# folder per robot.
+add_library(anyact_embodiment_spec sdk/embodiment_spec.cc)
+target_include_directories(anyact_embodiment_spec PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(anyact_embodiment_spec PUBLIC anyact_core anyact_transport PRIVATE yaml-cpp)
+target_compile_definitions(anyact_embodiment_spec PRIVATE
+  ANYACT_EMBODIMENTS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+anyact_warnings(anyact_embodiment_spec)
+
+# Pure logic of the runner: time is an input, no DDS.
+add_library(anyact_sdk_logic sdk/chunk_ensembler.cc sdk/reply_matcher.cc sdk/deadline_watchdog.cc)
+target_include_directories(anyact_sdk_logic PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(anyact_sdk_logic PUBLIC anyact_core)
+anyact_warnings(anyact_sdk_logic)
+
+# The runner: DDS, pipeline, deadlines and clocks, around a robot's decoder and environment.
+add_library(anyact_sdk sdk/runner.cc)
+target_include_directories(anyact_sdk PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(anyact_sdk PUBLIC anyact_sdk_logic anyact_embodiment_spec anyact_transport)
+anyact_warnings(anyact_sdk)
+
+# The registry of simulated robots: which environment binding each kind of spec runs.
+add_library(anyact_robots robots.cc)
+target_include_directories(anyact_robots PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(anyact_robots PUBLIC anyact_embodiment_spec PRIVATE anyact_mujoco_arm anyact_planar_nav)
+anyact_warnings(anyact_robots)

@@ -1,0 +1,75 @@
+#pragma once
+// The client runner: everything a robot does not write. It owns DDS (Observation out, LatentAction
+// in, EmbodimentInfo, ActionChunk and EpisodeEvent out), the request pipeline, correlation of
+// replies, temporal ensembling, the deadline and the safe hold, and the clock. The robot brings
+// its spec, its Decoder and its Environment.
+//
+//   Runner runner(participant.get(), spec, env.get(), decoder.get(), {.clock = ClockMode::kSim});
+//   std::vector<EpisodeReport> done = runner.Run(episodes, stop);
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "embodiments/sdk/chunk_ensembler.h"
+#include "embodiments/sdk/deadline_watchdog.h"
+#include "embodiments/sdk/decoder.h"
+#include "embodiments/sdk/embodiment_spec.h"
+#include "sim_clients/environment.h"
+#include "transport/transport.h"
+
+namespace anyact::embodiments::sdk {
+
+// kSim: the simulator steps once per accepted reply (lock-step, deterministic). kWall: the robot
+// steps at its control rate in real time, requests overlap execution, and a late reply holds.
+enum class ClockMode { kSim, kWall };
+ClockMode ParseClockMode(const std::string& text);  // "sim" / "wall"; ConfigError otherwise
+
+struct RunnerOptions {
+  ClockMode clock = ClockMode::kSim;
+  WatchdogParams watchdog;
+  double ensemble_decay = 0.1;  // UniVLA's exp(-0.1 i)
+  std::string suite;            // reported in EpisodeEvents (suite or navigation split)
+  uint64_t episode_base = 0;    // episode ids are episode_base + index (0: from the clock)
+};
+
+// Latency of one accepted reply, split by stage (microseconds).
+struct StepTiming {
+  double round_trip = 0, queue = 0, model = 0, transport = 0, decode = 0;
+};
+
+struct EpisodeReport {
+  sim::EpisodeSpec spec;
+  sim::EpisodeOutcome outcome;
+  uint64_t episode_id = 0;
+  uint64_t held_steps = 0;     // steps executed as the safe hold
+  uint64_t stale_replies = 0;  // replies for another request of this robot, never executed
+  std::vector<StepTiming> timings;
+};
+
+// What the runner saw at each step, for recording (--record): frame, proprio, action, tokens.
+struct StepRecord {
+  const sim::EnvObservation* observation;
+  std::span<const float> applied;
+  const std::array<uint8_t, kNumLatentTokens>* tokens;  // null when the step was a hold
+};
+using StepSink = std::function<void(const EpisodeReport& episode, const StepRecord& step)>;
+
+class Runner {
+ public:
+  Runner(transport::Participant* participant, const EmbodimentSpec& spec, sim::Environment* env,
+         Decoder* decoder, const RunnerOptions& options);
+  ~Runner();
+  // Runs the episodes in order; returns early (with the finished ones) when `stop` is set.
+  std::vector<EpisodeReport> Run(const std::vector<sim::EpisodeSpec>& episodes,
+                                 const std::atomic<bool>& stop, const StepSink& sink = nullptr);
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace anyact::embodiments::sdk

@@ -1,0 +1,128 @@
+// The distributed system as a user launches it: `anyact launch` starts a policy server and three
+// robots of different kinds as separate processes over DDS; the episodes run to completion and
+// their EpisodeEvents reach a reader in this test process, on each vendor and mixed.
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "core/subprocess.h"
+#include "tests/integration/transport/samples.h"
+#include "transport/transport.h"
+
+namespace anyact::tools {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+std::string Read(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// One seeded models folder for every case of this binary.
+const std::string& Models() {
+  static const std::string dir = [] {
+    const std::string d = ::testing::TempDir() + "launch_test_models";
+    fs::remove_all(d);
+    auto init = core::Subprocess::Start({ANYACT_BIN, "models", "init", "--out", d, "--seed", "3"});
+    EXPECT_EQ(init.Wait(120s), 0);
+    return d;
+  }();
+  return dir;
+}
+
+struct Case {
+  const char* name;
+  const char* server_dds;
+  const char* robot_dds[3];
+  uint32_t domain_offset;
+};
+
+class LaunchTest : public ::testing::TestWithParam<Case> {};
+
+TEST_P(LaunchTest, ServerAndThreeRobotsRunEpisodesToTheEnd) {
+  const Case c = GetParam();
+  const uint32_t domain = testing::TestDomain(c.domain_offset);
+  const std::string dir = ::testing::TempDir() + "launch_" + c.name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string& models = Models();
+  // Short episodes: the untrained policy never succeeds, so each runs to --max-steps.
+  std::ofstream(dir + "/test.yaml")
+      << "dds: cyclonedds\non_failure: stop\nprocesses:\n"
+      << "  - {name: server, verb: serve, dds: " << c.server_dds << ", args: [--models, " << models
+      << ", --max-batch, '4']}\n"
+      << "  - {name: arm7, verb: client, dds: " << c.robot_dds[0]
+      << ", args: [--embodiment, arm7, --suite, spatial, --tasks, '0', --trials, '2',"
+      << " --max-steps, '25', --models, " << models << "]}\n"
+      << "  - {name: arm6, verb: client, dds: " << c.robot_dds[1]
+      << ", args: [--embodiment, arm6, --suite, goal, --tasks, '1', --trials, '1',"
+      << " --max-steps, '20', --models, " << models << "]}\n"
+      << "  - {name: nav, verb: client, dds: " << c.robot_dds[2]
+      << ", args: [--embodiment, planar_nav, --nav, val_unseen, --trials, '2',"
+      << " --max-steps, '30', --models, " << models << "]}\n";
+  // This process reads the EpisodeEvents itself, apart from the launcher's own table.
+  transport::ParticipantConfig cfg;
+  cfg.vendor = transport::Vendor::kCycloneDds;
+  cfg.domain_id = domain;
+  auto p = transport::Participant::Create(cfg);
+  std::mutex mutex;
+  std::map<uint32_t, int> ends;
+  std::map<uint32_t, uint32_t> steps;
+  transport::ReaderOptions<msg::EpisodeEvent> ro;
+  ro.on_data = [&](const msg::EpisodeEvent& e) {
+    if (e.event != msg::EpisodeEventKind::kEnd) return;
+    std::lock_guard lock(mutex);
+    ++ends[e.embodiment_id];
+    steps[e.embodiment_id] = e.steps;
+  };
+  auto reader = p->CreateReader<msg::EpisodeEvent>(transport::kEpisodeEventTopic,
+                                                   transport::EventQos(), std::move(ro));
+  auto launch =
+      core::Subprocess::Start({ANYACT_BIN, "launch", dir + "/test.yaml", "--domain",
+                               std::to_string(domain), "--logs", dir + "/logs", "--timeout", "240"},
+                              dir + "/out.txt");
+  ASSERT_EQ(launch.Wait(300s), 0) << Read(dir + "/out.txt");
+  std::this_thread::sleep_for(500ms);
+  const std::string out = Read(dir + "/out.txt");
+  std::lock_guard lock(mutex);
+  EXPECT_EQ(ends[msg::EmbodimentIdFromName("arm7")], 2) << out;
+  EXPECT_EQ(ends[msg::EmbodimentIdFromName("arm6")], 1) << out;
+  EXPECT_EQ(ends[msg::EmbodimentIdFromName("planar_nav")], 2) << out;
+  // --max-steps counts LIBERO's 10 settle steps; the robot acted for the rest.
+  EXPECT_EQ(steps[msg::EmbodimentIdFromName("arm7")], 15u) << out;
+  EXPECT_EQ(steps[msg::EmbodimentIdFromName("arm6")], 10u) << out;
+  // The launcher's table names every robot with its episode count.
+  EXPECT_NE(out.find("| arm7 | spatial | 2 |"), std::string::npos) << out;
+  EXPECT_NE(out.find("| arm6 | goal | 1 |"), std::string::npos) << out;
+  EXPECT_NE(out.find("| planar_nav | val_unseen | 2 |"), std::string::npos) << out;
+  // Every robot's replies came from the server: no step was held, none was stale.
+  EXPECT_NE(Read(dir + "/logs/arm7.log").find("(0 held, 0 stale replies)"), std::string::npos);
+  EXPECT_NE(Read(dir + "/logs/server.log").find("requests served"), std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Vendors, LaunchTest,
+    ::testing::Values(
+        Case{"cyclonedds", "cyclonedds", {"cyclonedds", "cyclonedds", "cyclonedds"}, 60},
+        Case{"fastdds", "fastdds", {"fastdds", "fastdds", "fastdds"}, 61},
+        Case{"mixed", "fastdds", {"cyclonedds", "fastdds", "cyclonedds"}, 62}),
+    [](const auto& p) { return std::string(p.param.name); });
+
+TEST(LaunchFileTest, BadKeyIsAConfigErrorNamingIt) {
+  const std::string file = ::testing::TempDir() + "bad_launch.yaml";
+  std::ofstream(file) << "processes:\n  - {name: a, verb: serve, vendor: fastdds}\n";
+  auto launch = core::Subprocess::Start({ANYACT_BIN, "launch", file}, file + ".out");
+  EXPECT_EQ(launch.Wait(30s), 2);
+}
+
+}  // namespace
+}  // namespace anyact::tools

@@ -1,0 +1,187 @@
+// anyact client --embodiment E --suite S | --nav SPLIT: one robot, driven by the policy server.
+
+#include <atomic>
+#include <csignal>
+#include <memory>
+#include <thread>
+
+#include <filesystem>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "core/error.h"
+#include "core/log.h"
+#include "core/stats.h"
+#include "embodiments/robots.h"
+#include "embodiments/sdk/runner.h"
+#include "learning/decoders/torch_decoder.h"
+#include "tools/dds_options.h"
+#include "tools/verbs.h"
+
+namespace anyact::tools {
+namespace {
+
+namespace sdk = embodiments::sdk;
+std::atomic<bool> g_stop{false};
+
+struct ClientOptions {
+  DdsOptions dds;
+  std::string embodiment;
+  std::string suite;
+  std::string nav;
+  std::string episodes;
+  double nav_scale = 0.002;
+  std::vector<int> tasks;
+  int trials = 1;
+  int max_steps = 0;
+  bool oracle_stop = false;
+  std::string models = "models/default";
+  std::string clock = "sim";
+  int deadline_ms = 500;
+  std::string video;
+};
+
+// --video DIR: every episode as DIR/<robot>_<suite>_task<T>_trial<N>.mp4, the robot's own camera.
+class EpisodeVideos {
+ public:
+  EpisodeVideos(std::string dir, std::string prefix, double fps)
+      : dir_(std::move(dir)), prefix_(std::move(prefix)), fps_(fps) {
+    if (!dir_.empty()) std::filesystem::create_directories(dir_);
+  }
+  void Frame(const sdk::EpisodeReport& r, const sdk::StepRecord& step) {
+    if (dir_.empty()) return;
+    const sim::EnvObservation& obs = *step.observation;
+    if (r.episode_id != episode_ || !writer_.isOpened()) {
+      episode_ = r.episode_id;
+      const std::string path = dir_ + "/" + prefix_ + "_task" + std::to_string(r.spec.task) +
+                               "_trial" + std::to_string(r.spec.trial) + ".mp4";
+      if (!writer_.open(path, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps_,
+                        cv::Size(obs.width * 2, obs.height * 2)))
+        throw core::RuntimeError("cannot open video " + path);
+    }
+    const cv::Mat rgb(obs.height, obs.width, CV_8UC3, const_cast<uint8_t*>(obs.rgb.data()));
+    cv::Mat bgr, big;
+    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+    cv::resize(bgr, big, cv::Size(), 2, 2, cv::INTER_NEAREST);
+    writer_.write(big);
+  }
+
+ private:
+  std::string dir_, prefix_;
+  double fps_;
+  uint64_t episode_ = 0;
+  cv::VideoWriter writer_;
+};
+
+void PrintLatency(const std::vector<sdk::EpisodeReport>& reports) {
+  std::vector<double> rtt, queue, model, transport, decode;
+  for (const auto& r : reports) {
+    for (const auto& t : r.timings) {
+      rtt.push_back(t.round_trip / 1e3), queue.push_back(t.queue / 1e3);
+      model.push_back(t.model / 1e3), transport.push_back(t.transport / 1e3);
+      decode.push_back(t.decode / 1e3);
+    }
+  }
+  if (rtt.empty()) return;
+  std::printf("| stage (ms) | p50 | p99 |\n|---|---|---|\n");
+  const std::pair<const char*, std::vector<double>*> rows[] = {{"queue", &queue},
+                                                               {"model", &model},
+                                                               {"transport", &transport},
+                                                               {"decode", &decode},
+                                                               {"round trip", &rtt}};
+  for (const auto& [name, v] : rows)
+    std::printf("| %s | %.2f | %.2f |\n", name, core::Percentile(*v, 50), core::Percentile(*v, 99));
+}
+
+int RunClient(const ClientOptions& o) {
+  if (o.embodiment.empty())
+    throw core::ConfigError("command line", "--embodiment", "", "names the robot to run");
+  const sdk::EmbodimentSpec spec = sdk::LoadEmbodimentSpec(o.embodiment);
+  if (spec.discrete() && !o.suite.empty())
+    throw core::ConfigError("command line", "--suite", o.suite,
+                            spec.name + " navigates: give --nav SPLIT instead");
+  if (!spec.discrete() && !o.nav.empty())
+    throw core::ConfigError("command line", "--nav", o.nav,
+                            spec.name + " is an arm: give --suite instead");
+  if (o.deadline_ms < 1)
+    throw core::ConfigError("command line", "--deadline-ms", std::to_string(o.deadline_ms),
+                            "must be at least 1");
+  const sdk::ClockMode clock = sdk::ParseClockMode(o.clock);
+  embodiments::RobotOptions ro{.suite = spec.discrete() ? o.nav : o.suite,
+                               .nav_episodes = o.episodes,
+                               .nav_scale = o.nav_scale,
+                               .max_steps = o.max_steps,
+                               .oracle_stop = o.oracle_stop};
+  auto env = embodiments::MakeEnvironment(spec, ro);
+  const std::vector<sim::EpisodeSpec> episodes =
+      embodiments::EpisodeList(spec, *env, o.tasks, o.trials);
+  auto decoder = learning::decoders::LoadTorchDecoder(o.models, spec);
+  auto participant = transport::Participant::Create(ToConfig(o.dds, "anyact-" + spec.name));
+  sdk::RunnerOptions rop;
+  rop.clock = clock;
+  rop.suite = ro.suite.empty() ? (spec.discrete() ? "val_unseen" : "spatial") : ro.suite;
+  rop.watchdog.deadline_ns = int64_t(o.deadline_ms) * 1'000'000;
+  rop.watchdog.resend_ns = 2 * rop.watchdog.deadline_ns;
+  sdk::Runner runner(participant.get(), spec, env.get(), decoder.get(), rop);
+  core::LogInfo("{}: {} episodes of {} through the policy server ({} clock)", spec.name,
+                episodes.size(), rop.suite, o.clock);
+  EpisodeVideos videos(o.video, spec.name + "_" + rop.suite, spec.control_rate_hz);
+  const std::vector<sdk::EpisodeReport> done =
+      runner.Run(episodes, g_stop, [&](const auto& r, const auto& step) { videos.Frame(r, step); });
+  // The last EpisodeEvent is reliable: give its heartbeat rounds time to reach the readers.
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  int successes = 0;
+  uint64_t held = 0, stale = 0;
+  for (const auto& r : done)
+    successes += r.outcome.success, held += r.held_steps, stale += r.stale_replies;
+  std::printf(
+      "| embodiment | suite | episodes | success | held steps | stale replies |\n"
+      "|---|---|---|---|---|---|\n| %s | %s | %zu | %d (%.1f%%) | %llu | %llu |\n",
+      spec.name.c_str(), rop.suite.c_str(), done.size(), successes,
+      done.empty() ? 0.0 : 100.0 * successes / done.size(), static_cast<unsigned long long>(held),
+      static_cast<unsigned long long>(stale));
+  PrintLatency(done);
+  return done.size() == episodes.size() ? 0 : 1;
+}
+
+}  // namespace
+
+void RegisterClient(CLI::App& app) {
+  auto* sub = app.add_subcommand("client", "Run one robot's episodes through the policy server");
+  auto o = std::make_shared<ClientOptions>();
+  sub->add_option("--embodiment", o->embodiment, "robot (a folder of embodiments/)");
+  sub->add_option("--suite", o->suite, "arm suite: spatial, object, goal or long");
+  sub->add_option("--nav", o->nav, "navigation split: train, val_seen or val_unseen");
+  sub->add_option("--episodes", o->episodes,
+                  "navigation: a `datagen nav-episodes` folder (default: generated)");
+  sub->add_option("--nav-scale", o->nav_scale,
+                  "navigation without --episodes: share of R2R's episode counts")
+      ->capture_default_str();
+  sub->add_option("--tasks", o->tasks, "task ids (navigation: episode indices); default all")
+      ->delimiter(',');
+  sub->add_option("--trials", o->trials,
+                  "arms: initial states per task; navigation: episodes when no --tasks")
+      ->capture_default_str();
+  sub->add_option("--max-steps", o->max_steps,
+                  "end episodes after this many steps (0: the "
+                  "suite's limit)")
+      ->capture_default_str();
+  sub->add_flag("--oracle-stop", o->oracle_stop,
+                "navigation: end at oracle success (UniVLA's protocol)");
+  sub->add_option("--models", o->models, "models folder with this robot's decoder")
+      ->capture_default_str();
+  sub->add_option("--clock", o->clock, "sim (lock-step, deterministic) or wall (real time)")
+      ->capture_default_str();
+  sub->add_option("--deadline-ms", o->deadline_ms, "hold when a reply is later than this")
+      ->capture_default_str();
+  sub->add_option("--video", o->video, "write every episode's camera view as an mp4 into DIR");
+  AddDdsOptions(sub, &o->dds);
+  SetAction(sub, [o] {
+    std::signal(SIGINT, [](int) { g_stop = true; });
+    std::signal(SIGTERM, [](int) { g_stop = true; });
+    return RunClient(*o);
+  });
+}
+
+}  // namespace anyact::tools
