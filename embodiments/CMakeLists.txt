@@ -24,3 +24,11 @@ add_library(anyact_robots robots.cc)
 target_include_directories(anyact_robots PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(anyact_robots PUBLIC anyact_embodiment_spec PRIVATE anyact_mujoco_arm anyact_planar_nav)
 anyact_warnings(anyact_robots)
+
+# `anyact client --record`: the runner's episodes as demos of the HDF5 dataset layout. Linked
+# through the runner, so whoever runs episodes can record them.
+add_library(anyact_episode_recorder sdk/episode_recorder.cc)
+target_include_directories(anyact_episode_recorder PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(anyact_episode_recorder PUBLIC anyact_embodiment_spec anyact_sdk_logic anyact_datasets)
+anyact_warnings(anyact_episode_recorder)
+target_link_libraries(anyact_sdk PUBLIC anyact_episode_recorder)

@@ -115,3 +115,19 @@ anyact_test(tools_launch_test
   LABELS integration TIMEOUT 900)
 target_compile_definitions(tools_launch_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
 add_dependencies(tools_launch_test anyact)
+
+# `anyact client --record` against a real server: read back, replayed to the live final state.
+anyact_test(tools_record_test
+  SOURCES integration/tools/record_test.cc
+  LIBS anyact_test_samples anyact_datasets anyact_mujoco_arm anyact_planar_nav anyact_episode_recorder
+  LABELS integration TIMEOUT 600)
+target_compile_definitions(tools_record_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
+add_dependencies(tools_record_test anyact)
+
+# The client's clocks against a real server: wall clock holds little, sim clock is deterministic.
+anyact_test(tools_clock_test
+  SOURCES integration/tools/clock_test.cc
+  LIBS anyact_test_samples anyact_datasets anyact_planar_nav
+  LABELS integration TIMEOUT 900)
+target_compile_definitions(tools_clock_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
+add_dependencies(tools_clock_test anyact)

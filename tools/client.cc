@@ -3,6 +3,7 @@
 #include <atomic>
 #include <csignal>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include <filesystem>
@@ -14,8 +15,10 @@
 #include "core/log.h"
 #include "core/stats.h"
 #include "embodiments/robots.h"
+#include "embodiments/sdk/episode_recorder.h"
 #include "embodiments/sdk/runner.h"
 #include "learning/decoders/torch_decoder.h"
+#include "learning/policy/model_folder.h"
 #include "tools/dds_options.h"
 #include "tools/verbs.h"
 
@@ -39,7 +42,10 @@ struct ClientOptions {
   std::string models = "models/default";
   std::string clock = "sim";
   int deadline_ms = 500;
+  int instance = 0;
   std::string video;
+  std::string record;  // --record FILE.h5
+  bool force = false;  // --force: replace an existing --record file
 };
 
 // --video DIR: every episode as DIR/<robot>_<suite>_task<T>_trial<N>.mp4, the robot's own camera.
@@ -94,10 +100,52 @@ void PrintLatency(const std::vector<sdk::EpisodeReport>& reports) {
     std::printf("| %s | %.2f | %.2f |\n", name, core::Percentile(*v, 50), core::Percentile(*v, 99));
 }
 
+// One row per episode: its outcome and the simulator's final state hash (equal across --clock
+// sim runs of the same command against the same server seed).
+void PrintEpisodes(const std::vector<sdk::EpisodeReport>& reports) {
+  std::printf(
+      "\n| task | trial | name | result | steps | held | stale | final state hash |\n"
+      "|---|---|---|---|---|---|---|---|\n");
+  for (const auto& r : reports)
+    std::printf("| %d | %d | %s | %s | %d | %llu | %llu | %016llx |\n", r.spec.task, r.spec.trial,
+                r.outcome.task.c_str(),
+                r.outcome.success ? "success" : (r.complete ? "failure" : "stopped"),
+                r.outcome.steps, static_cast<unsigned long long>(r.held_steps),
+                static_cast<unsigned long long>(r.stale_replies),
+                static_cast<unsigned long long>(r.final_state_hash));
+  std::printf("\n");
+}
+
+// --record FILE: made once the robot, its episodes and its decoder are known good, so a bad
+// command line never replaces a file.
+sdk::EpisodeRecorder MakeRecorder(const ClientOptions& o, const sdk::EmbodimentSpec& spec,
+                                  const std::string& suite) {
+  if (o.record.empty())
+    throw core::ConfigError("command line", "--force", "true",
+                            "replaces a --record file: give one");
+  sdk::RecorderOptions ro;
+  ro.suite = suite;
+  ro.model = learning::policy::ReadManifest(o.models).version + " (" + o.models + ")";
+  ro.force = o.force;
+  ro.attributes = {{"clock", o.clock}, {"max_steps", std::to_string(o.max_steps)}};
+  if (spec.discrete()) {
+    ro.attributes["nav_episodes"] = o.episodes;
+    ro.attributes["nav_scale"] = std::to_string(o.nav_scale);
+    ro.attributes["oracle_stop"] = o.oracle_stop ? "true" : "false";
+  }
+  std::string command;
+  for (const std::string& arg : CommandLine()) command += (command.empty() ? "" : " ") + arg;
+  ro.file_attributes = {{"command", command}, {"models", o.models}};
+  return sdk::EpisodeRecorder::Create(o.record, spec, ro);
+}
+
 int RunClient(const ClientOptions& o) {
   if (o.embodiment.empty())
     throw core::ConfigError("command line", "--embodiment", "", "names the robot to run");
-  const sdk::EmbodimentSpec spec = sdk::LoadEmbodimentSpec(o.embodiment);
+  sdk::EmbodimentSpec spec = sdk::LoadEmbodimentSpec(o.embodiment);
+  // Another robot of the same kind is another key on the wire; it shares the decoder.
+  if (o.instance > 0)
+    spec.id = msg::EmbodimentIdFromName(spec.name + "#" + std::to_string(o.instance));
   if (spec.discrete() && !o.suite.empty())
     throw core::ConfigError("command line", "--suite", o.suite,
                             spec.name + " navigates: give --nav SPLIT instead");
@@ -117,18 +165,33 @@ int RunClient(const ClientOptions& o) {
   const std::vector<sim::EpisodeSpec> episodes =
       embodiments::EpisodeList(spec, *env, o.tasks, o.trials);
   auto decoder = learning::decoders::LoadTorchDecoder(o.models, spec);
+  const std::string suite =
+      !ro.suite.empty() ? ro.suite : (spec.discrete() ? "val_unseen" : "spatial");
+  std::optional<sdk::EpisodeRecorder> recorder;
+  if (!o.record.empty() || o.force) recorder = MakeRecorder(o, spec, suite);
   auto participant = transport::Participant::Create(ToConfig(o.dds, "anyact-" + spec.name));
   sdk::RunnerOptions rop;
   rop.clock = clock;
-  rop.suite = ro.suite.empty() ? (spec.discrete() ? "val_unseen" : "spatial") : ro.suite;
+  rop.suite = suite;
   rop.watchdog.deadline_ns = int64_t(o.deadline_ms) * 1'000'000;
   rop.watchdog.resend_ns = 2 * rop.watchdog.deadline_ns;
   sdk::Runner runner(participant.get(), spec, env.get(), decoder.get(), rop);
   core::LogInfo("{}: {} episodes of {} through the policy server ({} clock)", spec.name,
                 episodes.size(), rop.suite, o.clock);
   EpisodeVideos videos(o.video, spec.name + "_" + rop.suite, spec.control_rate_hz);
-  const std::vector<sdk::EpisodeReport> done =
-      runner.Run(episodes, g_stop, [&](const auto& r, const auto& step) { videos.Frame(r, step); });
+  const std::vector<sdk::EpisodeReport> done = runner.Run(
+      episodes, g_stop,
+      [&](const auto& r, const auto& step) {
+        videos.Frame(r, step);
+        if (recorder) recorder->Step(r, step);
+      },
+      [&](const auto& r) {
+        if (recorder) recorder->End(r);
+      });
+  if (recorder) {
+    core::LogInfo("{}: {} episodes recorded", o.record, recorder->demos());
+    recorder->Close();
+  }
   // The last EpisodeEvent is reliable: give its heartbeat rounds time to reach the readers.
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   int successes = 0;
@@ -141,6 +204,7 @@ int RunClient(const ClientOptions& o) {
       spec.name.c_str(), rop.suite.c_str(), done.size(), successes,
       done.empty() ? 0.0 : 100.0 * successes / done.size(), static_cast<unsigned long long>(held),
       static_cast<unsigned long long>(stale));
+  PrintEpisodes(done);
   PrintLatency(done);
   return done.size() == episodes.size() ? 0 : 1;
 }
@@ -175,7 +239,14 @@ void RegisterClient(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--deadline-ms", o->deadline_ms, "hold when a reply is later than this")
       ->capture_default_str();
+  sub->add_option("--instance", o->instance,
+                  "a second (third, ...) robot of this embodiment: its own id on the wire")
+      ->capture_default_str();
   sub->add_option("--video", o->video, "write every episode's camera view as an mp4 into DIR");
+  sub->add_option("--record", o->record,
+                  "write every episode as a demo (frames, proprio, applied actions, the policy's "
+                  "tokens) into this HDF5 dataset; see embodiments/sdk/episode_recorder.h");
+  sub->add_flag("--force", o->force, "with --record: replace an existing file");
   AddDdsOptions(sub, &o->dds);
   SetAction(sub, [o] {
     std::signal(SIGINT, [](int) { g_stop = true; });

@@ -39,6 +39,15 @@ ClockMode ParseClockMode(const std::string& text) {
   throw core::ConfigError("command line", "--clock", text, "must be sim or wall");
 }
 
+uint64_t EpisodeId(const std::string& suite, uint64_t episode_base, const sim::EpisodeSpec& e) {
+  return episode_base + (uint64_t{Fnv32(suite)} << 32) + (uint64_t(e.task) << 16) +
+         uint64_t(e.trial);
+}
+
+float StateHashMetric(uint64_t h) {
+  return static_cast<float>((h ^ (h >> 24) ^ (h >> 48)) & 0xffffffu);
+}
+
 struct Runner::State {
   EmbodimentSpec spec;
   sim::Environment* env;
@@ -156,7 +165,7 @@ struct Runner::State {
     e.steps = static_cast<uint32_t>(r.outcome.steps);
     if (kind == msg::EpisodeEventKind::kEnd) {
       for (const auto& [name, value] : r.outcome.metrics) {
-        if (e.metrics.size() + 4 >= msg::kMaxMetrics) break;
+        if (e.metrics.size() + 5 >= msg::kMaxMetrics) break;
         e.metrics.push_back({name.substr(0, msg::kNameChars), static_cast<float>(value)});
       }
       std::vector<double> rtt;
@@ -167,6 +176,7 @@ struct Runner::State {
       }
       e.metrics.push_back({"held_steps", static_cast<float>(r.held_steps)});
       e.metrics.push_back({"stale_replies", static_cast<float>(r.stale_replies)});
+      e.metrics.push_back({"state_hash", StateHashMetric(env->StateHash())});
     }
     e.stamp_ns = core::WallNs();
     if (core::Status s = events->Write(e); !s.ok()) core::LogWarn("{}", s.message());
@@ -205,7 +215,8 @@ Runner::Runner(transport::Participant* participant, const EmbodimentSpec& spec,
 Runner::~Runner() = default;
 
 std::vector<EpisodeReport> Runner::Run(const std::vector<sim::EpisodeSpec>& episodes,
-                                       const std::atomic<bool>& stop, const StepSink& sink) {
+                                       const std::atomic<bool>& stop, const StepSink& sink,
+                                       const EpisodeSink& on_end) {
   State& s = *state_;
   std::vector<EpisodeReport> done;
   const int64_t period_ns = static_cast<int64_t>(1e9 / s.spec.control_rate_hz);
@@ -214,8 +225,7 @@ std::vector<EpisodeReport> Runner::Run(const std::vector<sim::EpisodeSpec>& epis
     EpisodeReport r;
     r.spec = spec;
     // Ids follow from suite, task and trial: the server's draws depend on them, not on the run.
-    r.episode_id = s.options.episode_base + (uint64_t{Fnv32(s.options.suite)} << 32) +
-                   (uint64_t(spec.task) << 16) + uint64_t(spec.trial);
+    r.episode_id = EpisodeId(s.options.suite, s.options.episode_base, spec);
     s.env->Reset(spec);
     s.decoder->Reset();
     s.matcher.Cancel();
@@ -253,7 +263,7 @@ std::vector<EpisodeReport> Runner::Run(const std::vector<sim::EpisodeSpec>& epis
       if (stop.load() && !action) break;
       const sim::StepResult res = hold ? s.env->Hold() : s.env->Apply(*action);
       if (hold) ++r.held_steps;
-      if (sink) sink(r, {&obs, res.applied, reply ? &reply->tokens : nullptr});
+      if (sink) sink(r, {&obs, res.applied, reply ? &reply->tokens : nullptr, hold});
       ++step;
       if (s.options.clock == ClockMode::kWall) {
         const int64_t now = core::SteadyNs();
@@ -261,10 +271,13 @@ std::vector<EpisodeReport> Runner::Run(const std::vector<sim::EpisodeSpec>& epis
       }
     }
     r.outcome = s.env->Outcome();
+    r.final_state_hash = s.env->StateHash();
+    r.complete = s.env->Done();
     s.Event(r, msg::EpisodeEventKind::kEnd);
     core::LogInfo("{} {} task {} trial {}: {} in {} steps ({} held, {} stale replies)", s.spec.name,
                   s.options.suite, spec.task, spec.trial, r.outcome.success ? "success" : "failure",
                   r.outcome.steps, r.held_steps, r.stale_replies);
+    if (on_end) on_end(r);
     done.push_back(std::move(r));
   }
   return done;

@@ -28,6 +28,13 @@ namespace anyact::embodiments::sdk {
 enum class ClockMode { kSim, kWall };
 ClockMode ParseClockMode(const std::string& text);  // "sim" / "wall"; ConfigError otherwise
 
+// The id of `episode` of `suite`: from suite, task and trial only, so a rerun (or `anyact eval
+// offline`) gets the same id and with it the server's same draws.
+uint64_t EpisodeId(const std::string& suite, uint64_t episode_base,
+                   const sim::EpisodeSpec& episode);
+// The simulator's StateHash folded to 24 bits: exact as the float of the "state_hash" metric.
+float StateHashMetric(uint64_t state_hash);
+
 struct RunnerOptions {
   ClockMode clock = ClockMode::kSim;
   WatchdogParams watchdog;
@@ -48,15 +55,20 @@ struct EpisodeReport {
   uint64_t held_steps = 0;     // steps executed as the safe hold
   uint64_t stale_replies = 0;  // replies for another request of this robot, never executed
   std::vector<StepTiming> timings;
+  uint64_t final_state_hash = 0;  // the simulator's StateHash() when the episode ended
+  bool complete = false;          // the environment ended it (false: stopped early)
 };
 
 // What the runner saw at each step, for recording (--record): frame, proprio, action, tokens.
 struct StepRecord {
   const sim::EnvObservation* observation;
   std::span<const float> applied;
-  const std::array<uint8_t, kNumLatentTokens>* tokens;  // null when the step was a hold
+  const std::array<uint8_t, kNumLatentTokens>* tokens;  // a reply accepted at this step; else null
+  bool held = false;  // the step was the safe hold (no action in time), not a decoded action
 };
 using StepSink = std::function<void(const EpisodeReport& episode, const StepRecord& step)>;
+// Called once per episode after its last step, with the outcome and the final state hash.
+using EpisodeSink = std::function<void(const EpisodeReport& episode)>;
 
 class Runner {
  public:
@@ -65,7 +77,8 @@ class Runner {
   ~Runner();
   // Runs the episodes in order; returns early (with the finished ones) when `stop` is set.
   std::vector<EpisodeReport> Run(const std::vector<sim::EpisodeSpec>& episodes,
-                                 const std::atomic<bool>& stop, const StepSink& sink = nullptr);
+                                 const std::atomic<bool>& stop, const StepSink& sink = nullptr,
+                                 const EpisodeSink& on_end = nullptr);
 
  private:
   struct State;

@@ -8,3 +8,14 @@ anyact_test(sdk_logic_test
   SOURCES sdk/chunk_ensembler_test.cc sdk/reply_matcher_test.cc sdk/deadline_watchdog_test.cc
   LIBS anyact_sdk_logic
   LABELS unit)
+
+# Every registered robot (each folder of embodiments/ with a spec.yaml), without DDS.
+anyact_test(robot_conformance_test
+  SOURCES robot_conformance_test.cc
+  LIBS anyact_robots anyact_decoders anyact_model_folder anyact_transport
+  LABELS unit TIMEOUT 300)
+
+anyact_test(episode_recorder_test
+  SOURCES sdk/episode_recorder_test.cc
+  LIBS anyact_episode_recorder anyact_transport
+  LABELS unit)
