@@ -2,6 +2,9 @@
 // robots of different kinds as separate processes over DDS; the episodes run to completion and
 // their EpisodeEvents reach a reader in this test process, on each vendor and mixed.
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -12,6 +15,7 @@
 
 #include "core/subprocess.h"
 #include "tests/integration/transport/samples.h"
+#include "tests/support/two_hosts.h"
 #include "transport/transport.h"
 
 namespace anyact::tools {
@@ -30,7 +34,8 @@ std::string Read(const std::string& path) {
 // One seeded models folder for every case of this binary.
 const std::string& Models() {
   static const std::string dir = [] {
-    const std::string d = ::testing::TempDir() + "launch_test_models";
+    // One per process: ctest runs each case as its own process, in parallel.
+    const std::string d = ::testing::TempDir() + "launch_test_models_" + std::to_string(getpid());
     fs::remove_all(d);
     auto init = core::Subprocess::Start({ANYACT_BIN, "models", "init", "--out", d, "--seed", "3"});
     EXPECT_EQ(init.Wait(120s), 0);
@@ -116,6 +121,39 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"fastdds", "fastdds", {"fastdds", "fastdds", "fastdds"}, 61},
         Case{"mixed", "fastdds", {"cyclonedds", "fastdds", "cyclonedds"}, 62}),
     [](const auto& p) { return std::string(p.param.name); });
+
+// The server on one host and the robots on another: discovery and traffic cross a real (veth)
+// network by the vendors' multicast discovery.
+TEST(LaunchNetworkTest, RobotsOnAnotherHostReachTheServer) {
+  if (geteuid() != 0) GTEST_SKIP() << "needs root to create network namespaces";
+  testing::TwoHosts hosts(10);
+  ASSERT_TRUE(hosts.ok()) << "could not create the namespaces and veth pair";
+  const std::string domain = std::to_string(testing::TestDomain(63));
+  const std::string dir = ::testing::TempDir() + "launch_netns";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string& models = Models();
+  std::ofstream(dir + "/robots.yaml")
+      << "processes:\n"
+      << "  - {name: arm7, verb: client, dds: fastdds, args: [--embodiment, arm7, --suite, "
+      << "spatial, --tasks, '0', --max-steps, '20', --models, " << models << "]}\n"
+      << "  - {name: nav, verb: client, args: [--embodiment, planar_nav, --nav, val_unseen, "
+      << "--trials, '1', --max-steps, '20', --models, " << models << "]}\n";
+  auto server =
+      core::Subprocess::Start({"/usr/bin/ip", "netns", "exec", hosts.a(), ANYACT_BIN, "serve",
+                               "--models", models, "--discovery", "network", "--domain", domain},
+                              dir + "/server.txt");
+  auto launch = core::Subprocess::Start(
+      {"/usr/bin/ip", "netns", "exec", hosts.b(), ANYACT_BIN, "launch", dir + "/robots.yaml",
+       "--discovery", "network", "--domain", domain, "--logs", dir + "/logs", "--timeout", "150"},
+      dir + "/out.txt");
+  ASSERT_EQ(launch.Wait(200s), 0) << Read(dir + "/out.txt");
+  server.Signal(SIGINT);
+  EXPECT_EQ(server.Wait(30s), 0);
+  const std::string out = Read(dir + "/out.txt");
+  EXPECT_NE(out.find("| arm7 | spatial | 1 |"), std::string::npos) << out;
+  EXPECT_NE(out.find("| planar_nav | val_unseen | 1 |"), std::string::npos) << out;
+}
 
 TEST(LaunchFileTest, BadKeyIsAConfigErrorNamingIt) {
   const std::string file = ::testing::TempDir() + "bad_launch.yaml";

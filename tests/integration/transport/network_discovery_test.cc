@@ -12,6 +12,7 @@
 
 #include "core/subprocess.h"
 #include "tests/integration/transport/samples.h"
+#include "tests/support/two_hosts.h"
 #include "transport/participant_config.h"
 #include "transport/topics.h"
 
@@ -19,43 +20,7 @@ namespace anyact::transport {
 namespace {
 
 using namespace std::chrono_literals;
-
-bool Run(const std::string& command) {
-  return std::system((command + " 2>/dev/null").c_str()) == 0;
-}
-
-// Two namespaces a and b, 10.231.<n>.1 and .2 on a veth pair with multicast on.
-class TwoHosts {
- public:
-  explicit TwoHosts(int n) : a_(Name("a", n)), b_(Name("b", n)) {
-    const std::string va = "anyva" + std::to_string(n), vb = "anyvb" + std::to_string(n);
-    const std::string net = "10.231." + std::to_string(n) + ".";
-    ok_ = Run("ip netns add " + a_) && Run("ip netns add " + b_) &&
-          Run("ip link add " + va + " type veth peer name " + vb) &&
-          Run("ip link set " + va + " netns " + a_) && Run("ip link set " + vb + " netns " + b_) &&
-          Run("ip -n " + a_ + " addr add " + net + "1/24 dev " + va) &&
-          Run("ip -n " + b_ + " addr add " + net + "2/24 dev " + vb) &&
-          Run("ip -n " + a_ + " link set " + va + " up multicast on") &&
-          Run("ip -n " + b_ + " link set " + vb + " up multicast on") &&
-          Run("ip -n " + a_ + " link set lo up") && Run("ip -n " + b_ + " link set lo up") &&
-          Run("ip -n " + a_ + " route add 224.0.0.0/4 dev " + va) &&
-          Run("ip -n " + b_ + " route add 224.0.0.0/4 dev " + vb);
-  }
-  ~TwoHosts() {
-    Run("ip netns del " + a_);
-    Run("ip netns del " + b_);
-  }
-  bool ok() const { return ok_; }
-  const std::string& a() const { return a_; }
-  const std::string& b() const { return b_; }
-
- private:
-  static std::string Name(const char* side, int n) {
-    return std::string("anyact_") + side + std::to_string(getpid()) + "_" + std::to_string(n);
-  }
-  std::string a_, b_;
-  bool ok_ = false;
-};
+using testing::TwoHosts;
 
 struct Pair {
   Vendor writer, reader;
