@@ -116,6 +116,13 @@ anyact_test(tools_launch_test
 target_compile_definitions(tools_launch_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
 add_dependencies(tools_launch_test anyact)
 
+anyact_test(tools_eval_live_test
+  SOURCES integration/tools/eval_live_test.cc
+  LIBS anyact_test_samples
+  LABELS integration TIMEOUT 600)
+target_compile_definitions(tools_eval_live_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
+add_dependencies(tools_eval_live_test anyact)
+
 # `anyact client --record` against a real server: read back, replayed to the live final state.
 anyact_test(tools_record_test
   SOURCES integration/tools/record_test.cc

@@ -77,6 +77,8 @@ void RegisterEval(CLI::App& app) {
   sub->add_option("--seed", o->seed, "seed of the random agent")->capture_default_str();
   SetAction(sub, [o] { return Run(*o); });
   RegisterEvalArm(eval);
+  RegisterEvalOffline(eval);
+  RegisterEvalLive(eval);
 }
 
 }  // namespace anyact::tools

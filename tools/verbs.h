@@ -19,6 +19,8 @@ void RegisterDatagenNav(CLI::App* datagen);
 void RegisterDatagenArm(CLI::App* datagen);
 void RegisterEval(CLI::App& app);
 void RegisterEvalArm(CLI::App* eval);
+void RegisterEvalOffline(CLI::App* eval);
+void RegisterEvalLive(CLI::App* eval);
 void RegisterTrainLam(CLI::App& app);
 void RegisterLabel(CLI::App& app);
 void RegisterLamInspect(CLI::App& app);

@@ -1,0 +1,168 @@
+// anyact eval offline --models DIR --embodiment E --suite S | --nav SPLIT: the episodes of
+// `anyact client` in one process without DDS. The model host (a batch of one) and the robot's
+// decoder are called directly, with the runner's episode ids, history tokens, fp16 embeddings
+// and temporal ensembling, so the rows equal those `anyact eval live` collects from the wire.
+
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "embodiments/robots.h"
+#include "embodiments/sdk/runner.h"
+#include "learning/decoders/torch_decoder.h"
+#include "policy_server/model_host.h"
+#include "tools/eval_episodes.h"
+#include "tools/verbs.h"
+#include "transport/fp16.h"
+
+namespace anyact::tools {
+namespace {
+
+namespace sdk = embodiments::sdk;
+
+// One thread for the model host, the server's default (anyact serve --threads). The host pins
+// torch's and OpenBLAS's pools process-wide, so the decoder runs on one thread too, as `eval
+// live` runs every client: a BLAS at two threads changes the decoder's floats in the last bits.
+constexpr int kThreads = 1;
+
+struct EvalOfflineOptions {
+  EvalSetOptions set;
+  std::string embodiment;
+};
+
+// The Observation the runner sends for this step (its Send, without the clock and request ids).
+msg::Observation Request(uint32_t embodiment_id, uint64_t episode, uint32_t step,
+                         const sim::EnvObservation& obs,
+                         const std::optional<msg::Tokens>& history) {
+  msg::Observation o;
+  o.embodiment_id = embodiment_id;
+  o.episode_id = episode;
+  o.step = step;
+  o.instruction = obs.instruction;
+  o.image_width = static_cast<uint16_t>(obs.width);
+  o.image_height = static_cast<uint16_t>(obs.height);
+  o.image = obs.rgb;
+  o.proprio = obs.proprio;
+  o.has_history = history.has_value();
+  if (history) o.history_tokens = *history;
+  return o;
+}
+
+// The server publishes embeddings as fp16 (msg::Precision::kFp16); the client decodes what the
+// wire carried, so round them as the transport does.
+void ThroughHalf(std::vector<float>* values) {
+  for (float& v : *values) v = msg::HalfToFloat(msg::FloatToHalf(v));
+}
+
+class OfflineEpisodes {
+ public:
+  OfflineEpisodes(const EvalOfflineOptions& o, sdk::EmbodimentSpec spec, std::string suite)
+      : spec_(std::move(spec)), suite_(std::move(suite)) {
+    env_ = embodiments::MakeEnvironment(spec_, {.suite = suite_,
+                                                .nav_episodes = o.set.episodes,
+                                                .nav_scale = o.set.nav_scale,
+                                                .max_steps = o.set.max_steps,
+                                                .oracle_stop = o.set.oracle_stop});
+    decoder_ = learning::decoders::LoadTorchDecoder(o.set.models, spec_);
+    host_ = policy_server::ModelHost::Load(o.set.models, {.temperature = o.set.temperature,
+                                                          .top_p = o.set.top_p,
+                                                          .seed = o.set.seed,
+                                                          .threads = kThreads});
+  }
+  const sim::Environment& env() const { return *env_; }
+
+  // One episode as the runner plays it in lock-step (--clock sim): observe, request, decode,
+  // ensemble, apply; the next request carries this step's tokens as history.
+  EpisodeRow Run(const sim::EpisodeSpec& episode) {
+    const uint64_t id = sdk::EpisodeId(suite_, 0, episode);
+    env_->Reset(episode);
+    decoder_->Reset();
+    sdk::ChunkEnsembler ensembler(
+        {.decay = sdk::RunnerOptions{}.ensemble_decay, .discrete = spec_.discrete()});
+    std::optional<msg::Tokens> history;
+    sim::EnvObservation obs;
+    for (uint32_t step = 0; !env_->Done(); ++step) {
+      env_->Observe(&obs);
+      const msg::Observation request = Request(spec_.id, id, step, obs, history);
+      policy_server::HostReply reply = std::move(host_->Run({&request}).front());
+      if (!reply.ok) throw core::RuntimeError("the model host rejected a request: " + reply.error);
+      ThroughHalf(&reply.action_embeddings);
+      ThroughHalf(&reply.visual_embeddings);
+      sdk::LatentReply latent;
+      latent.tokens = reply.tokens;
+      latent.embed_dim = host_->embed_dim();
+      latent.num_visual = host_->num_visual();
+      latent.action_embeddings = reply.action_embeddings;
+      latent.visual_embeddings = reply.visual_embeddings;
+      ensembler.Add(step, decoder_->Decode(latent));
+      history = reply.tokens;
+      const std::optional<std::vector<float>> action = ensembler.ActionAt(step);
+      if (action)
+        env_->Apply(*action);
+      else
+        env_->Hold();
+    }
+    return Row(episode, id);
+  }
+
+ private:
+  // The row of the finished episode, with names and values as its EpisodeEvent carries them.
+  EpisodeRow Row(const sim::EpisodeSpec& episode, uint64_t id) const {
+    const sim::EpisodeOutcome out = env_->Outcome();
+    EpisodeRow row{.embodiment = spec_.name,
+                   .suite = suite_.substr(0, msg::kNameChars),
+                   .episode_id = id,
+                   .task = out.task.substr(0, msg::kNameChars),
+                   .trial = episode.trial,
+                   .success = out.success,
+                   .steps = out.steps,
+                   .state_hash = static_cast<uint32_t>(sdk::StateHashMetric(env_->StateHash()))};
+    for (const auto& [name, value] : out.metrics)
+      row.metrics.emplace_back(name.substr(0, msg::kNameChars), static_cast<float>(value));
+    return row;
+  }
+
+  sdk::EmbodimentSpec spec_;
+  std::string suite_;
+  std::unique_ptr<sim::Environment> env_;
+  std::unique_ptr<sdk::Decoder> decoder_;
+  std::unique_ptr<policy_server::ModelHost> host_;
+};
+
+int RunOffline(const EvalOfflineOptions& o) {
+  if (o.embodiment.empty())
+    throw core::ConfigError("command line", "--embodiment", "", "names the robot to evaluate");
+  sdk::EmbodimentSpec spec = sdk::LoadEmbodimentSpec(o.embodiment);
+  CheckSuitesUsed({spec}, o.set);
+  const std::string suite = SuiteFor(spec, o.set);
+  OfflineEpisodes runner(o, spec, suite);
+  const std::vector<sim::EpisodeSpec> episodes =
+      embodiments::EpisodeList(spec, runner.env(), o.set.tasks, o.set.trials);
+  std::vector<EpisodeRow> rows;
+  {
+    core::Progress progress(spec.name + " " + suite + " offline", int64_t(episodes.size()));
+    for (const sim::EpisodeSpec& e : episodes) {
+      rows.push_back(runner.Run(e));
+      progress.Update(int64_t(rows.size()));
+    }
+  }
+  PrintEpisodeTable(rows);
+  PrintEvalSummary(rows);
+  return 0;
+}
+
+}  // namespace
+
+void RegisterEvalOffline(CLI::App* eval) {
+  auto* sub = eval->add_subcommand(
+      "offline",
+      "A robot's episodes in one process without DDS: the policy and decoder called directly");
+  auto o = std::make_shared<EvalOfflineOptions>();
+  sub->add_option("--embodiment", o->embodiment, "robot (a folder of embodiments/)");
+  AddEvalSetOptions(sub, &o->set);
+  SetAction(sub, [o] { return RunOffline(*o); });
+}
+
+}  // namespace anyact::tools
