@@ -18,6 +18,7 @@
 #include "embodiments/sdk/episode_recorder.h"
 #include "embodiments/sdk/runner.h"
 #include "learning/decoders/torch_decoder.h"
+#include "learning/lam/torch_threads.h"
 #include "learning/policy/model_folder.h"
 #include "tools/dds_options.h"
 #include "tools/verbs.h"
@@ -164,6 +165,8 @@ int RunClient(const ClientOptions& o) {
   auto env = embodiments::MakeEnvironment(spec, ro);
   const std::vector<sim::EpisodeSpec> episodes =
       embodiments::EpisodeList(spec, *env, o.tasks, o.trials);
+  // One BLAS thread: the decoder is small, and its results then do not depend on the core count.
+  learning::lam::UseThreadsFor(learning::lam::ComputePhase::kTransformer, 1);
   auto decoder = learning::decoders::LoadTorchDecoder(o.models, spec);
   const std::string suite =
       !ro.suite.empty() ? ro.suite : (spec.discrete() ? "val_unseen" : "spatial");

@@ -147,7 +147,8 @@ void PrintResults(const std::map<uint32_t, std::string>& names,
   for (const auto& [id, r] : t) {
     std::string metrics;
     for (const auto& [name, sum] : r.metric_sums) {
-      if (name == "held_steps" || name == "stale_replies") continue;
+      // Counts and a hash are not means a reader wants; the clients print them per episode.
+      if (name == "held_steps" || name == "stale_replies" || name == "state_hash") continue;
       metrics += fmt::format("{}{} {:.2f}", metrics.empty() ? "" : ", ", name, sum / r.episodes);
     }
     const auto it = names.find(id);
