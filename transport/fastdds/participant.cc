@@ -2,6 +2,7 @@
 // (UDP only, so that SIGKILLed processes leave no shared-memory segments behind), and a listener
 // per reader that takes samples, converts them and hands them to the ReaderCore.
 
+#include <exception>
 #include <map>
 #include <mutex>
 
@@ -119,6 +120,46 @@ dds::DataReaderQos ReaderQos(const Qos& p) {
   return q;
 }
 
+// A sample whose bytes Fast CDR cannot read is rejected and counted, never fatal. The generated
+// TopicDataType::deserialize catches only NotEnoughMemoryException (and returns false); any other
+// Fast CDR exception, e.g. BadParamException for a boolean byte that is not 0 or 1, escaped into
+// Fast DDS and aborted the process (std::terminate on its UDP receive thread): for keyed types the
+// reader's history deserializes each sample once on arrival to compute its key, and again in
+// take_next_sample. This wrapper turns every exception into `false`, on which Fast DDS 2.9 drops
+// the sample silently (the key computation goes on with the fields read so far; the take skips to
+// the next sample). So the wrapper itself counts the failure as the reader's reject when it
+// happens inside a FastReader's take; the arrival-time failure is not counted (the take sees the
+// same sample again).
+struct TakeScope {
+  ReaderCoreBase* core = nullptr;
+  bool last_ok = true;  // the last sample deserialized in this take was read in full
+};
+thread_local TakeScope* t_take = nullptr;
+
+template <typename PubSub>
+class GuardedPubSubType : public PubSub {
+ public:
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    std::string why;
+    try {
+      if (PubSub::deserialize(payload, data)) {
+        if (t_take) t_take->last_ok = true;
+        return true;
+      }
+      why = "the payload ends before the sample does";
+    } catch (const std::exception& e) {
+      why = e.what();
+    } catch (...) {
+      why = "unknown exception";
+    }
+    if (t_take) {
+      t_take->last_ok = false;
+      t_take->core->Reject("malformed CDR: " + why);
+    }
+    return false;
+  }
+};
+
 class FastParticipant;
 
 template <typename T>
@@ -171,8 +212,23 @@ class FastReader : public ReaderBackend, public dds::DataReaderListener {
 
   void on_data_available(dds::DataReader* reader) override {
     dds::SampleInfo info;
-    while (reader->take_next_sample(&wire_, &info) == ReturnCode_t::RETCODE_OK) {
+    TakeScope scope{core_.get()};
+    while (true) {
+      scope.last_ok = true;
+      ReturnCode_t rc;
+      t_take = &scope;
+      try {
+        rc = reader->take_next_sample(&wire_, &info);
+      } catch (const std::exception& e) {  // not expected with GuardedPubSubType; never fatal
+        t_take = nullptr;
+        core_->Reject(fmt::format("take failed: {}", e.what()));
+        return;
+      }
+      t_take = nullptr;
+      if (rc != ReturnCode_t::RETCODE_OK) break;
       if (!info.valid_data) continue;
+      // A Fast DDS that hands out a sample it could not read: already counted, never delivered.
+      if (!scope.last_ok) continue;
       T msg;
       std::string why;
       if (fast::FromWire(wire_, &msg, &why)) {
@@ -243,7 +299,7 @@ class FastParticipant : public ParticipantBackend,
     std::lock_guard lock(mu_);
     const char* type = msg::WireTypeName<T>();
     if (!participant_->find_type(type).get()) {
-      dds::TypeSupport ts(new typename WireOf<T>::pubsub());
+      dds::TypeSupport ts(new GuardedPubSubType<typename WireOf<T>::pubsub>());
       ts->auto_fill_type_information(false);  // no TypeObject: Cyclone rejects it
       ts->auto_fill_type_object(false);
       if (ts.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
