@@ -19,6 +19,26 @@ uint32_t DefaultServerId() {
   return msg::EmbodimentIdFromName(std::string("server:") + host + ":" + std::to_string(getpid()));
 }
 
+// One forward pass for the batch; a request that throws in the model (one the transport's
+// checks let through) costs only itself, never the server: alone, each request runs or fails.
+std::vector<HostReply> RunBatch(ModelHost& host, const std::vector<const msg::Observation*>& obs) {
+  try {
+    return host.Run(obs);
+  } catch (const std::exception&) {  // which one? each alone, below
+  }
+  std::vector<HostReply> out(obs.size());
+  for (size_t i = 0; i < obs.size(); ++i) {
+    try {
+      out[i] = host.Run({obs[i]}).at(0);
+    } catch (const std::exception& e) {
+      const std::string what = e.what();  // libtorch's has its stack trace after the first line
+      out[i].ok = false;
+      out[i].error = "the model failed: " + what.substr(0, what.find('\n'));
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 struct PolicyServer::State {
@@ -101,7 +121,7 @@ void PolicyServer::Run(const std::atomic<bool>& stop) {
       std::vector<const msg::Observation*> obs;
       for (const QueuedRequest& q : batch) obs.push_back(&q.observation);
       const int64_t start = core::SteadyNs();
-      const std::vector<HostReply> out = s.host->Run(obs);
+      const std::vector<HostReply> out = RunBatch(*s.host, obs);
       const int64_t end = core::SteadyNs();
       const auto model_us = static_cast<uint32_t>((end - start) / 1000);
       uint64_t served = 0, rejected = 0;

@@ -116,6 +116,20 @@ anyact_test(tools_launch_test
 target_compile_definitions(tools_launch_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
 add_dependencies(tools_launch_test anyact)
 
+# A raw Fast DDS peer that sends corrupted Observation bytes (no anyact transport in between).
+add_executable(raw_observation_peer integration/tools/raw_observation_peer.cc)
+target_link_libraries(raw_observation_peer PRIVATE anyact_transport anyact_wire_fastdds)
+set_target_properties(raw_observation_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+anyact_warnings(raw_observation_peer)
+
+anyact_test(tools_faults_test
+  SOURCES integration/tools/faults_test.cc
+  LIBS anyact_test_samples
+  LABELS integration TIMEOUT 600)
+target_compile_definitions(tools_faults_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>"
+  ANYACT_RAW_PEER="$<TARGET_FILE:raw_observation_peer>")
+add_dependencies(tools_faults_test anyact raw_observation_peer)
+
 anyact_test(tools_eval_live_test
   SOURCES integration/tools/eval_live_test.cc
   LIBS anyact_test_samples

@@ -179,6 +179,14 @@ class CycloneParticipant : public ParticipantBackend,
   template <typename T>
   std::unique_ptr<WriterBackend<T>> MakeWriterOf(const std::string& topic, const Qos& q) {
     QosPtr qos(MakeQos(q));
+    // A transient-local writer keeps for late-joining readers what DURABILITY_SERVICE says, not
+    // HISTORY; Cyclone's default is the last sample per instance, so a reader that matched late
+    // (Fast DDS <-> Cyclone discovery takes about a second) lost all but a robot's last
+    // EpisodeEvent. Keep what the history keeps, up to the per-instance limit for keep-all.
+    dds_qset_durability_service(
+        qos.get(), 0, DDS_HISTORY_KEEP_LAST,
+        q.history == HistoryKind::kKeepAll ? q.max_samples_per_instance : q.depth, q.max_samples,
+        q.max_instances, q.max_samples_per_instance);
     const dds_entity_t w = dds_create_writer(participant_, TopicFor<T>(topic), qos.get(), nullptr);
     if (w < 0) {
       throw core::RuntimeError(
