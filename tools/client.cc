@@ -21,6 +21,7 @@
 #include "learning/lam/torch_threads.h"
 #include "learning/policy/model_folder.h"
 #include "tools/dds_options.h"
+#include "tools/eval_episodes.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
@@ -32,14 +33,7 @@ std::atomic<bool> g_stop{false};
 struct ClientOptions {
   DdsOptions dds;
   std::string embodiment;
-  std::string suite;
-  std::string nav;
-  std::string episodes;
-  double nav_scale = 0.002;
-  std::vector<int> tasks;
-  int trials = 1;
-  int max_steps = 0;
-  bool oracle_stop = false;
+  EpisodeSetOptions set;
   std::string models = "models/default";
   std::string clock = "sim";
   int deadline_ms = 500;
@@ -128,11 +122,11 @@ sdk::EpisodeRecorder MakeRecorder(const ClientOptions& o, const sdk::EmbodimentS
   ro.suite = suite;
   ro.model = learning::policy::ReadManifest(o.models).version + " (" + o.models + ")";
   ro.force = o.force;
-  ro.attributes = {{"clock", o.clock}, {"max_steps", std::to_string(o.max_steps)}};
+  ro.attributes = {{"clock", o.clock}, {"max_steps", std::to_string(o.set.max_steps)}};
   if (spec.discrete()) {
-    ro.attributes["nav_episodes"] = o.episodes;
-    ro.attributes["nav_scale"] = std::to_string(o.nav_scale);
-    ro.attributes["oracle_stop"] = o.oracle_stop ? "true" : "false";
+    ro.attributes["nav_episodes"] = o.set.episodes;
+    ro.attributes["nav_scale"] = std::to_string(o.set.nav_scale);
+    ro.attributes["oracle_stop"] = o.set.oracle_stop ? "true" : "false";
   }
   std::string command;
   for (const std::string& arg : CommandLine()) command += (command.empty() ? "" : " ") + arg;
@@ -147,24 +141,24 @@ int RunClient(const ClientOptions& o) {
   // Another robot of the same kind is another key on the wire; it shares the decoder.
   if (o.instance > 0)
     spec.id = msg::EmbodimentIdFromName(spec.name + "#" + std::to_string(o.instance));
-  if (spec.discrete() && !o.suite.empty())
-    throw core::ConfigError("command line", "--suite", o.suite,
+  if (spec.discrete() && !o.set.suite.empty())
+    throw core::ConfigError("command line", "--suite", o.set.suite,
                             spec.name + " navigates: give --nav SPLIT instead");
-  if (!spec.discrete() && !o.nav.empty())
-    throw core::ConfigError("command line", "--nav", o.nav,
+  if (!spec.discrete() && !o.set.nav.empty())
+    throw core::ConfigError("command line", "--nav", o.set.nav,
                             spec.name + " is an arm: give --suite instead");
   if (o.deadline_ms < 1)
     throw core::ConfigError("command line", "--deadline-ms", std::to_string(o.deadline_ms),
                             "must be at least 1");
   const sdk::ClockMode clock = sdk::ParseClockMode(o.clock);
-  embodiments::RobotOptions ro{.suite = spec.discrete() ? o.nav : o.suite,
-                               .nav_episodes = o.episodes,
-                               .nav_scale = o.nav_scale,
-                               .max_steps = o.max_steps,
-                               .oracle_stop = o.oracle_stop};
+  embodiments::RobotOptions ro{.suite = spec.discrete() ? o.set.nav : o.set.suite,
+                               .nav_episodes = o.set.episodes,
+                               .nav_scale = o.set.nav_scale,
+                               .max_steps = o.set.max_steps,
+                               .oracle_stop = o.set.oracle_stop};
   auto env = embodiments::MakeEnvironment(spec, ro);
   const std::vector<sim::EpisodeSpec> episodes =
-      embodiments::EpisodeList(spec, *env, o.tasks, o.trials);
+      embodiments::EpisodeList(spec, *env, o.set.tasks, o.set.trials);
   // One BLAS thread: the decoder is small, and its results then do not depend on the core count.
   learning::lam::UseThreadsFor(learning::lam::ComputePhase::kTransformer, 1);
   auto decoder = learning::decoders::LoadTorchDecoder(o.models, spec);
@@ -218,24 +212,7 @@ void RegisterClient(CLI::App& app) {
   auto* sub = app.add_subcommand("client", "Run one robot's episodes through the policy server");
   auto o = std::make_shared<ClientOptions>();
   sub->add_option("--embodiment", o->embodiment, "robot (a folder of embodiments/)");
-  sub->add_option("--suite", o->suite, "arm suite: spatial, object, goal or long");
-  sub->add_option("--nav", o->nav, "navigation split: train, val_seen or val_unseen");
-  sub->add_option("--episodes", o->episodes,
-                  "navigation: a `datagen nav-episodes` folder (default: generated)");
-  sub->add_option("--nav-scale", o->nav_scale,
-                  "navigation without --episodes: share of R2R's episode counts")
-      ->capture_default_str();
-  sub->add_option("--tasks", o->tasks, "task ids (navigation: episode indices); default all")
-      ->delimiter(',');
-  sub->add_option("--trials", o->trials,
-                  "arms: initial states per task; navigation: episodes when no --tasks")
-      ->capture_default_str();
-  sub->add_option("--max-steps", o->max_steps,
-                  "end episodes after this many steps (0: the "
-                  "suite's limit)")
-      ->capture_default_str();
-  sub->add_flag("--oracle-stop", o->oracle_stop,
-                "navigation: end at oracle success (UniVLA's protocol)");
+  AddEpisodeSetOptions(sub, &o->set);
   sub->add_option("--models", o->models, "models folder with this robot's decoder")
       ->capture_default_str();
   sub->add_option("--clock", o->clock, "sim (lock-step, deterministic) or wall (real time)")

@@ -13,7 +13,7 @@ namespace anyact::tools {
 
 namespace sdk = embodiments::sdk;
 
-void AddEvalSetOptions(CLI::App* sub, EvalSetOptions* o) {
+void AddEpisodeSetOptions(CLI::App* sub, EpisodeSetOptions* o) {
   sub->add_option("--suite", o->suite, "arms: spatial, object, goal or long");
   sub->add_option("--nav", o->nav, "navigation: train, val_seen or val_unseen");
   sub->add_option("--episodes", o->episodes,
@@ -31,6 +31,10 @@ void AddEvalSetOptions(CLI::App* sub, EvalSetOptions* o) {
       ->capture_default_str();
   sub->add_flag("--oracle-stop", o->oracle_stop,
                 "navigation: end at oracle success (UniVLA's protocol)");
+}
+
+void AddEvalSetOptions(CLI::App* sub, EvalSetOptions* o) {
+  AddEpisodeSetOptions(sub, o);
   sub->add_option("--models", o->models, "models folder: policy and every robot's decoder")
       ->capture_default_str();
   sub->add_option("--seed", o->seed, "with an episode's ids, seeds the token draws")

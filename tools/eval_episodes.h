@@ -18,7 +18,8 @@
 
 namespace anyact::tools {
 
-struct EvalSetOptions {
+// Which episodes to run: shared by `anyact client` and both eval verbs.
+struct EpisodeSetOptions {
   std::string suite;         // arms: spatial, object, goal or long
   std::string nav;           // navigation: a split
   std::string episodes;      // navigation: a `datagen nav-episodes` folder ("" generates)
@@ -27,6 +28,11 @@ struct EvalSetOptions {
   int trials = 1;
   int max_steps = 0;  // 0: the suite's limit
   bool oracle_stop = false;
+};
+void AddEpisodeSetOptions(CLI::App* sub, EpisodeSetOptions* o);
+
+// The episodes plus the models and the policy's sampling.
+struct EvalSetOptions : EpisodeSetOptions {
   std::string models = "models/default";
   uint64_t seed = 0;  // the server's defaults (anyact serve)
   double temperature = 0.75;

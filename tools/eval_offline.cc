@@ -33,23 +33,6 @@ struct EvalOfflineOptions {
 };
 
 // The Observation the runner sends for this step (its Send, without the clock and request ids).
-msg::Observation Request(uint32_t embodiment_id, uint64_t episode, uint32_t step,
-                         const sim::EnvObservation& obs,
-                         const std::optional<msg::Tokens>& history) {
-  msg::Observation o;
-  o.embodiment_id = embodiment_id;
-  o.episode_id = episode;
-  o.step = step;
-  o.instruction = obs.instruction;
-  o.image_width = static_cast<uint16_t>(obs.width);
-  o.image_height = static_cast<uint16_t>(obs.height);
-  o.image = obs.rgb;
-  o.proprio = obs.proprio;
-  o.has_history = history.has_value();
-  if (history) o.history_tokens = *history;
-  return o;
-}
-
 // The server publishes embeddings as fp16 (msg::Precision::kFp16); the client decodes what the
 // wire carried, so round them as the transport does.
 void ThroughHalf(std::vector<float>* values) {
@@ -85,7 +68,7 @@ class OfflineEpisodes {
     sim::EnvObservation obs;
     for (uint32_t step = 0; !env_->Done(); ++step) {
       env_->Observe(&obs);
-      const msg::Observation request = Request(spec_.id, id, step, obs, history);
+      const msg::Observation request = sdk::MakeRequest(spec_.id, id, step, obs, history);
       policy_server::HostReply reply = std::move(host_->Run({&request}).front());
       if (!reply.ok) throw core::RuntimeError("the model host rejected a request: " + reply.error);
       ThroughHalf(&reply.action_embeddings);

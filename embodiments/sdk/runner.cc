@@ -44,6 +44,23 @@ uint64_t EpisodeId(const std::string& suite, uint64_t episode_base, const sim::E
          uint64_t(e.trial);
 }
 
+msg::Observation MakeRequest(uint32_t embodiment_id, uint64_t episode, uint32_t step,
+                             const sim::EnvObservation& obs,
+                             const std::optional<msg::Tokens>& history) {
+  msg::Observation o;
+  o.embodiment_id = embodiment_id;
+  o.episode_id = episode;
+  o.step = step;
+  o.instruction = obs.instruction;
+  o.image_width = static_cast<uint16_t>(obs.width);
+  o.image_height = static_cast<uint16_t>(obs.height);
+  o.image = obs.rgb;
+  o.proprio = obs.proprio;
+  o.has_history = history.has_value();
+  if (history) o.history_tokens = *history;
+  return o;
+}
+
 float StateHashMetric(uint64_t h) {
   return static_cast<float>((h ^ (h >> 24) ^ (h >> 48)) & 0xffffffu);
 }
@@ -75,19 +92,9 @@ struct Runner::State {
 
   void Send(const sim::EnvObservation& obs, uint64_t episode, uint32_t step,
             const std::optional<msg::Tokens>& history) {
-    msg::Observation o;
-    o.embodiment_id = spec.id;
-    o.episode_id = episode;
-    o.step = step;
+    msg::Observation o = MakeRequest(spec.id, episode, step, obs, history);
     o.request_id = ++next_request_id;
     o.stamp_ns = core::WallNs();
-    o.instruction = obs.instruction;
-    o.image_width = static_cast<uint16_t>(obs.width);
-    o.image_height = static_cast<uint16_t>(obs.height);
-    o.image = obs.rgb;
-    o.proprio = obs.proprio;
-    o.has_history = history.has_value();
-    if (history) o.history_tokens = *history;
     sent_ns = core::SteadyNs();
     matcher.Sent({o.embodiment_id, o.episode_id, o.step, o.request_id});
     watchdog.RequestSent(sent_ns);

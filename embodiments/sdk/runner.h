@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,11 @@ ClockMode ParseClockMode(const std::string& text);  // "sim" / "wall"; ConfigErr
 // offline`) gets the same id and with it the server's same draws.
 uint64_t EpisodeId(const std::string& suite, uint64_t episode_base,
                    const sim::EpisodeSpec& episode);
+// The request for one step: frame, proprio, instruction and the previous reply's tokens. The
+// runner adds the request id and stamp; `anyact eval offline` serves it without DDS.
+msg::Observation MakeRequest(uint32_t embodiment_id, uint64_t episode, uint32_t step,
+                             const sim::EnvObservation& obs,
+                             const std::optional<msg::Tokens>& history);
 // The simulator's StateHash folded to 24 bits: exact as the float of the "state_hash" metric.
 float StateHashMetric(uint64_t state_hash);
 
