@@ -13,21 +13,44 @@ namespace anyact::tools {
 
 namespace arm = anyact::sim::arm;
 
-void AddArmJobOptions(CLI::App* sub, ArmJobOptions* o, const std::string& count_flag) {
+void AddArmJobOptions(CLI::App* sub, ArmJobOptions* o) {
   sub->add_option("--embodiment", o->embodiments, "arm7, arm6, arm5, hand, or all")
       ->capture_default_str();
   sub->add_option("--suite", o->suites, "spatial, object, goal, long, or all")
       ->capture_default_str();
   sub->add_option("--task", o->tasks, "tasks in the suite (default: all ten)");
-  sub->add_option(count_flag, o->inits, "initial states 0..N-1 of each task")
-      ->capture_default_str();
+  if (o->demos) {
+    sub->add_option("--demos", o->inits,
+                    "demos per task, from initial states disjoint from the evaluation's")
+        ->capture_default_str();
+  } else {
+    sub->add_option("--inits", o->inits, "evaluation initial states 0..N-1 of each task")
+        ->capture_default_str();
+  }
   sub->add_option("--workers", o->workers, "worker processes")->capture_default_str();
   sub->add_option("--shard", o->shard, "k/n: run every n-th job from k (set for workers)");
   sub->add_option("--variation", o->variation,
                   "demonstrator variation of the expert, 0 (exact plans) to 1")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--seed", o->seed, "seed of the variation")->capture_default_str();
+  sub->add_option("--seed", o->seed, "seed of the variation and the perturbations")
+      ->capture_default_str();
+  sub->add_option("--perturb", o->perturb,
+                  "share of the expert's steps pushed off course (recovery excursions), 0 to 0.5")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.5));
+  sub->add_option("--perturb-size", o->perturb_size,
+                  "an excursion's offset of the motion commands (norm, in command units)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+}
+
+arm::PerturbationParams PerturbationFor(const ArmJob& job, const ArmJobOptions& o) {
+  arm::PerturbationParams p;
+  p.share = o.perturb;
+  p.magnitude = o.perturb_size;
+  p.seed = ExpertParamsFor(job, o).seed ^ 0xa5a5a5a5deadbeefull;
+  return p;
 }
 
 arm::ExpertParams ExpertParamsFor(const ArmJob& job, const ArmJobOptions& o) {
@@ -48,9 +71,11 @@ std::vector<ArmJob> ListArmJobs(const ArmJobOptions& o) {
     for (const arm::ArmDesign& d : arm::ArmDesigns()) embodiments.push_back(d.name);
   }
   if (suites == std::vector<std::string>{"all"}) suites = arm::SuiteNames();
-  if (o.inits < 1 || o.inits > arm::kInitialStatesPerTask) {
-    throw core::ConfigError("arm jobs", "--inits/--demos", std::to_string(o.inits),
-                            "must be in 1..50 (the fixed initial states of a task)");
+  const int most = o.demos ? arm::kDemoStatesPerTask : arm::kInitialStatesPerTask;
+  if (o.inits < 1 || o.inits > most) {
+    throw core::ConfigError("arm jobs", o.demos ? "--demos" : "--inits", std::to_string(o.inits),
+                            o.demos ? "must be in 1.." + std::to_string(most)
+                                    : "must be in 1..50 (the fixed evaluation states of a task)");
   }
   if (o.workers < 1 || o.workers > 64) {
     throw core::ConfigError("arm jobs", "--workers", std::to_string(o.workers), "must be in 1..64");
@@ -65,7 +90,8 @@ std::vector<ArmJob> ListArmJobs(const ArmJobOptions& o) {
       }
       for (int t : tasks) {
         arm::Task(s, t);  // throws for a task out of range
-        for (int i = 0; i < o.inits; ++i) jobs.push_back({e, s, t, i});
+        const int first = o.demos ? arm::kDemoStateBase : 0;
+        for (int i = 0; i < o.inits; ++i) jobs.push_back({e, s, t, first + i});
       }
     }
   }

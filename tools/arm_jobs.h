@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "sim_clients/mujoco_arm/arm_scene.h"
+#include "sim_clients/mujoco_arm/perturbation.h"
 #include "sim_clients/mujoco_arm/scripted_expert.h"
 
 namespace anyact::tools {
@@ -22,15 +23,18 @@ struct ArmJobOptions {
   std::vector<std::string> embodiments{"arm7"};  // or "all"
   std::vector<std::string> suites{"spatial"};    // or "all"
   std::vector<int> tasks;                        // empty: all ten
-  int inits = 50;                                // initial states 0..inits-1 of each task
+  int inits = 50;      // initial states of each task: 0..inits-1, or the demo states' first inits
+  bool demos = false;  // jobs start from the demo states (kDemoStateBase..), never an eval state
   int workers = 2;
   std::string shard;     // "k/n": this process does jobs k, k+n, ... (set by the parent)
   double variation = 0;  // of the expert's demos (ExpertParams::variation)
   uint64_t seed = 0;     // of that variation, mixed with each job's key
+  double perturb = 0;    // share of the expert's executed steps in a recovery excursion
+  double perturb_size = sim::arm::PerturbationParams{}.magnitude;
 };
 
-// `count_flag` names the per-task count of initial states (--inits, or --demos for datagen).
-void AddArmJobOptions(CLI::App* sub, ArmJobOptions* o, const std::string& count_flag = "--inits");
+// `--inits` (evaluation states) or, with o->demos, `--demos` (demo states) is the per-task count.
+void AddArmJobOptions(CLI::App* sub, ArmJobOptions* o);
 // All jobs, in a fixed order (embodiment, suite, task, init). Throws ConfigError for bad names.
 std::vector<ArmJob> ListArmJobs(const ArmJobOptions& o);
 // The jobs of this process's shard (all of them when there is no shard).
@@ -39,6 +43,8 @@ std::vector<ArmJob> ShardJobs(const std::vector<ArmJob>& jobs, const std::string
 // The expert of a job: its variation draws seeded from the job's key and the options' seed, so
 // a worker split or a resumed run gives the same demos.
 sim::arm::ExpertParams ExpertParamsFor(const ArmJob& job, const ArmJobOptions& o);
+// The recovery excursions of a job, drawn apart from the expert's variation.
+sim::arm::PerturbationParams PerturbationFor(const ArmJob& job, const ArmJobOptions& o);
 
 // Re-runs this program's command line once per worker with `--shard k/n` appended, each
 // worker's stdout to out_prefix + ".k"; waits for all. Returns false if any worker failed.

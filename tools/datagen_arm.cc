@@ -21,6 +21,7 @@
 #include "sim_clients/mujoco_arm/suites.h"
 #include "tools/arm_jobs.h"
 #include "tools/arm_options.h"
+#include "tools/dataset_settings.h"
 #include "tools/verbs.h"
 #include "transport/messages.h"
 
@@ -48,6 +49,33 @@ Key KeyOf(const learning::Demo& d) {
 
 std::string PartPath(const std::string& out, int k) { return out + ".part-" + std::to_string(k); }
 
+std::string Join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : ",") + x;
+  return s;
+}
+
+// What makes two demos of one file comparable; recorded in the file, checked on every resume.
+Settings SettingsOf(const DatagenArmOptions& o) {
+  std::vector<std::string> tasks;
+  for (int t : o.jobs.tasks) tasks.push_back(std::to_string(t));
+  return {{"generator", "anyact datagen arm"},
+          {"embodiment", Join(o.jobs.embodiments)},
+          {"suite", Join(o.jobs.suites)},
+          {"task", tasks.empty() ? "all" : Join(tasks)},
+          {"demo-states", "from " + std::to_string(arm::kDemoStateBase)},
+          {"size", std::to_string(o.size)},
+          {"shadows", o.shadows ? "true" : "false"},
+          {"variation", std::to_string(o.jobs.variation)},
+          {"perturb", std::to_string(o.jobs.perturb)},
+          {"perturb-size", std::to_string(o.jobs.perturb_size)},
+          {"seed", std::to_string(o.jobs.seed)},
+          {"camera-motion", std::to_string(o.motion.camera_motion)},
+          {"distractors", std::to_string(o.motion.distractors)},
+          {"distractor-size", std::to_string(o.motion.distractor_size)},
+          {"distractor-motion", o.motion.distractor_motion}};
+}
+
 // Jobs already held by a dataset file (kept demos), and jobs listed in its .failed sidecar.
 void ReadDone(const std::string& path, std::set<Key>* done) {
   if (fs::exists(path)) {
@@ -72,7 +100,7 @@ int RunWorker(const DatagenArmOptions& o, int k) {
   }
   if (todo.empty()) return 0;
   auto writer = fs::exists(part) ? learning::DatasetWriter::Append(part)
-                                 : learning::DatasetWriter::Create(part, {});
+                                 : learning::DatasetWriter::Create(part, SettingsOf(o));
   std::ofstream failed(part + ".failed", std::ios::app);
   std::unique_ptr<core::Progress> bar;
   if (k == 0) bar = std::make_unique<core::Progress>("datagen arm (worker 0)", todo.size());
@@ -86,19 +114,23 @@ int RunWorker(const DatagenArmOptions& o, int k) {
           scene->robot().model(), arm::RenderParams{o.size, o.size, o.shadows});
     }
     const arm::ExpertParams expert = ExpertParamsFor(j, o.jobs);
-    const arm::EpisodeResult r = arm::RunExpertEpisode(scene.get(), j.init, expert);
+    arm::EpisodeResult r =
+        arm::RunExpertEpisode(scene.get(), j.init, expert, PerturbationFor(j, o.jobs));
     learning::Demo demo;
     if (r.success) {
       // The camera's path has its own draws, apart from the expert's.
       const arm::CameraMotion camera(o.motion.camera_motion, expert.seed ^ 0x5bd1e995u);
       const arm::Distractors distractors = MakeDistractors(o.motion, expert.seed ^ 0x27d4eb2fu);
-      demo = arm::ReplayAndRecord(scene.get(), j.init, arm::DropNoOps(r.actions), renderer.get(),
-                                  camera, distractors);
+      const size_t expert_steps = r.actions.size();
+      arm::DropNoOps(&r.actions, &r.labels);
+      demo = arm::ReplayAndRecord(scene.get(), j.init, r.actions, renderer.get(), camera,
+                                  distractors, r.labels);
+      demo.attributes["expert_steps"] = std::to_string(expert_steps);
     }
     if (r.success && demo.success) {
       demo.embodiment_id = msg::EmbodimentIdFromName(demo.embodiment);
-      demo.attributes["expert_steps"] = std::to_string(r.actions.size());
       demo.attributes["variation"] = std::to_string(expert.variation);
+      demo.attributes["perturbed_steps"] = std::to_string(r.perturbed_steps);
       writer.Write(demo);
     } else {
       // Why it was dropped, for the summary: the expert failed, or its replay without no-ops did.
@@ -121,6 +153,9 @@ int Run(const DatagenArmOptions& o) {
     return RunWorker(o, k);
   }
   const std::vector<ArmJob> jobs = ListArmJobs(o.jobs);
+  const Settings settings = SettingsOf(o);
+  CheckSettings("datagen arm", o.out, settings);
+  for (int k = 0; k < 64; ++k) CheckSettings("datagen arm", PartPath(o.out, k), settings);
   std::set<Key> done;
   ReadDone(o.out, &done);
   for (int k = 0; k < 64; ++k) ReadDone(PartPath(o.out, k), &done);
@@ -153,8 +188,9 @@ int Run(const DatagenArmOptions& o) {
   std::sort(order.begin(), order.end());
   const std::string tmp = o.out + ".merging";
   {
-    auto writer = learning::DatasetWriter::Create(
-        tmp, {{"env", "mujoco_arm"}, {"generator", "anyact datagen arm"}});
+    Settings attributes = settings;
+    attributes["env"] = "mujoco_arm";
+    auto writer = learning::DatasetWriter::Create(tmp, attributes);
     for (const auto& [key, s, i] : order) writer.Write(readers[s].Read(i));
     writer.Close();
   }
@@ -193,7 +229,9 @@ void RegisterDatagenArm(CLI::App* datagen) {
   auto* sub = datagen->add_subcommand(
       "arm", "Expert demonstrations of the arm suites (frames, proprio, actions) as HDF5");
   auto o = std::make_shared<DatagenArmOptions>();
-  AddArmJobOptions(sub, &o->jobs, "--demos");
+  o->jobs.demos = true;
+  o->jobs.perturb = 0.15;  // training data teaches recovery unless told otherwise
+  AddArmJobOptions(sub, &o->jobs);
   sub->add_option("--out", o->out, "output HDF5 file (resumed if it exists)")->required();
   sub->add_option("--size", o->size, "camera image size in pixels")->capture_default_str();
   sub->add_flag("--shadows", o->shadows, "render with shadows (about 2.5x the cost)");

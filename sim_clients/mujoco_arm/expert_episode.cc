@@ -1,6 +1,8 @@
 #include "sim_clients/mujoco_arm/expert_episode.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "sim_clients/mujoco_arm/suites.h"
 
@@ -15,18 +17,25 @@ void Settle(ArmScene* scene) {
 
 }  // namespace
 
-EpisodeResult RunExpertEpisode(ArmScene* scene, int index, const ExpertParams& params) {
+EpisodeResult RunExpertEpisode(ArmScene* scene, int index, const ExpertParams& params,
+                               const PerturbationParams& perturbation) {
   scene->Reset(index);
   const int limit = StepLimit(scene->task().suite, scene->robot().design().control_rate_hz);
   EpisodeResult r;
   Settle(scene);
   r.steps = kSettleSteps;
   ScriptedExpert expert(scene, params);
+  Perturbation perturb(perturbation);
   while (r.steps < limit && !scene->Success()) {
     Action a = expert.Act();
+    for (double& v : a) v = std::clamp(v, -1.0, 1.0);  // as Step clips it
+    bool perturbed = false;
+    const Action executed = perturb.Apply(a, &perturbed);
     std::vector<double> sent;
-    if (!scene->robot().Step(a, &sent).ok()) break;  // an expert bug: stop, count as failure
+    if (!scene->robot().Step(executed, &sent).ok()) break;  // an expert bug: stop, count failure
     r.actions.push_back(sent);
+    r.labels.push_back(perturbed ? a : sent);
+    r.perturbed_steps += perturbed ? 1 : 0;
     ++r.steps;
   }
   r.success = scene->Success();
@@ -49,9 +58,23 @@ std::vector<Action> DropNoOps(const std::vector<Action>& actions) {
   return kept;
 }
 
+void DropNoOps(std::vector<Action>* actions, std::vector<Action>* labels) {
+  std::vector<Action> kept, kept_labels;
+  for (size_t i = 0; i < actions->size(); ++i) {
+    if (IsNoOp((*actions)[i], kept.empty() ? nullptr : &kept.back())) continue;
+    kept.push_back((*actions)[i]);
+    kept_labels.push_back((*labels)[i]);
+  }
+  *actions = std::move(kept);
+  *labels = std::move(kept_labels);
+}
+
 learning::Demo ReplayAndRecord(ArmScene* scene, int index, const std::vector<Action>& actions,
                                OffscreenRenderer* renderer, const CameraMotion& camera,
-                               const Distractors& distractors) {
+                               const Distractors& distractors, const std::vector<Action>& labels) {
+  if (!labels.empty() && labels.size() != actions.size()) {
+    throw std::invalid_argument("ReplayAndRecord: one label per action");
+  }
   ArmRobot& robot = scene->robot();
   const ArmDesign& design = robot.design();
   scene->Reset(index);
@@ -74,7 +97,8 @@ learning::Demo ReplayAndRecord(ArmScene* scene, int index, const std::vector<Act
                   {"distractor_size", std::to_string(distractors.scale())},
                   {"distractor_motion", Distractors::Name(distractors.motion())}};
   std::vector<uint8_t> rgb;
-  for (const Action& a : actions) {
+  for (size_t i = 0; i < actions.size(); ++i) {
+    const Action& a = actions[i];
     if (renderer) {
       const double t = d.num_steps / static_cast<double>(design.control_rate_hz);
       renderer->Render(robot.model(), robot.data(), design.camera, &rgb, camera.At(t),
@@ -83,7 +107,7 @@ learning::Demo ReplayAndRecord(ArmScene* scene, int index, const std::vector<Act
     }
     const std::vector<float> proprio = robot.Proprio();
     d.proprio.insert(d.proprio.end(), proprio.begin(), proprio.end());
-    for (double v : a) d.actions.push_back(static_cast<float>(v));
+    for (double v : labels.empty() ? a : labels[i]) d.actions.push_back(static_cast<float>(v));
     ++d.num_steps;
     (void)robot.Step(a);
     if (scene->Success()) break;

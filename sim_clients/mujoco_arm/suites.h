@@ -24,6 +24,11 @@ int MaxSteps20Hz(const std::string& suite);
 // The same wall-clock budget at another control rate, plus LIBERO's 10 settle steps.
 int StepLimit(const std::string& suite, double control_rate_hz);
 inline constexpr int kSettleSteps = 10;
+// Evaluation scores on initial states 0..49 of each task, as LIBERO does on its 50 fixed ones.
 inline constexpr int kInitialStatesPerTask = 50;
+// Demonstrations start from states kDemoStateBase.. of the same sampler: the same distribution,
+// never an evaluation state.
+inline constexpr int kDemoStateBase = 1000;
+inline constexpr int kDemoStatesPerTask = 1000;
 
 }  // namespace anyact::sim::arm

@@ -41,7 +41,8 @@ TEST(DatagenArmTest, WritesFilteredDemosAcrossWorkersAndResumes) {
   ASSERT_EQ(reader.size(), 3);
   for (int i = 0; i < 3; ++i) {
     const learning::Demo d = reader.Read(i);
-    EXPECT_EQ(d.attributes.at("init_index"), std::to_string(i));  // merged in job order
+    // Demo states, never evaluation states (0..49), merged in job order.
+    EXPECT_EQ(d.attributes.at("init_index"), std::to_string(1000 + i));
     EXPECT_EQ(d.embodiment, "hand");
     EXPECT_EQ(d.camera, "handview");
     EXPECT_EQ(d.action_dim, 5);
@@ -50,6 +51,7 @@ TEST(DatagenArmTest, WritesFilteredDemosAcrossWorkersAndResumes) {
     EXPECT_EQ(d.attributes.at("actions_used"), "false");
     EXPECT_NE(d.embodiment_id, 0u);
     EXPECT_TRUE(d.success);
+    EXPECT_GT(std::stoi(d.attributes.at("perturbed_steps")), 0);  // recovery is on by default
   }
   EXPECT_EQ(reader.Read(1).actions, first_actions);
   std::ifstream log(dir + "/datagen.txt");
@@ -69,8 +71,9 @@ TEST(DatagenArmTest, EveryTaskOfAWorkerGetsRenderedFrames) {
   std::filesystem::create_directories(dir);
   const std::string file = dir + "/arm7_tasks.h5";
   auto datagen = core::Subprocess::Start(
-      {ANYACT_BIN, "datagen", "arm", "--embodiment", "arm7", "--suite", "spatial", "--task", "0",
-       "1", "2", "--demos", "1", "--workers", "1", "--size", "32", "--out", file},
+      {ANYACT_BIN, "datagen",   "arm", "--embodiment", "arm7", "--suite",   "spatial", "--task",
+       "0",        "1",         "2",   "--demos",      "1",    "--workers", "1",       "--size",
+       "32",       "--perturb", "0",   "--out",        file},
       dir + "/datagen.txt");
   ASSERT_EQ(datagen.Wait(300s), 0);
   const learning::DatasetReader reader = learning::DatasetReader::Open(file);
@@ -121,6 +124,63 @@ TEST(DatagenArmTest, VariedDemosDependOnTheSeedNotOnTheWorkers) {
   std::ifstream log(dir + "/bad.txt");
   const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("--variation"), std::string::npos) << text;
+  std::filesystem::remove_all(dir);
+}
+
+// A resume with other settings is refused before any work, naming the setting and both values,
+// and the file is left as it was; the same settings resume.
+TEST(DatagenArmTest, AResumeWithOtherSettingsIsRefusedAndTheFileIsUnchanged) {
+  const std::string dir =
+      ::testing::TempDir() + "anyact_datagen_arm_settings_" + std::to_string(::getpid());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/arm7.h5";
+  auto run = [&](std::vector<std::string> more) {
+    std::vector<std::string> args = {"/bin/sh",
+                                     "-c",
+                                     "exec \"$0\" \"$@\" 2>&1",
+                                     ANYACT_BIN,
+                                     "datagen",
+                                     "arm",
+                                     "--embodiment",
+                                     "arm7",
+                                     "--suite",
+                                     "spatial",
+                                     "--task",
+                                     "0",
+                                     "--workers",
+                                     "1",
+                                     "--out",
+                                     file};
+    args.insert(args.end(), more.begin(), more.end());
+    auto p = core::Subprocess::Start(args, dir + "/out.txt");
+    const int rc = p.Wait(300s);
+    std::ifstream log(dir + "/out.txt");
+    return std::make_pair(
+        rc, std::string((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>()));
+  };
+  ASSERT_EQ(run({"--demos", "1", "--size", "16"}).first, 0);
+  const auto size_before = std::filesystem::file_size(file);
+  const auto time_before = std::filesystem::last_write_time(file);
+  struct Case {
+    std::vector<std::string> args;
+    std::string setting, was;
+  };
+  for (const Case& c : {Case{{"--size", "32"}, "--size", "16"},
+                        Case{{"--size", "16", "--perturb", "0"}, "--perturb", "0.150000"},
+                        Case{{"--size", "16", "--variation", "0.5"}, "--variation", "0.000000"},
+                        Case{{"--size", "16", "--suite", "goal"}, "--suite", "spatial"}}) {
+    std::vector<std::string> args = {"--demos", "2"};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const auto [rc, text] = run(args);
+    EXPECT_EQ(rc, 2) << text;
+    EXPECT_NE(text.find(c.setting), std::string::npos) << text;
+    EXPECT_NE(text.find(c.was), std::string::npos) << text;
+    EXPECT_EQ(std::filesystem::file_size(file), size_before);
+    EXPECT_EQ(std::filesystem::last_write_time(file), time_before);
+  }
+  ASSERT_EQ(run({"--demos", "2", "--size", "16"}).first, 0);
+  EXPECT_EQ(learning::DatasetReader::Open(file).size(), 2);
   std::filesystem::remove_all(dir);
 }
 

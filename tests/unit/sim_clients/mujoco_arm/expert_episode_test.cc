@@ -72,6 +72,31 @@ TEST_P(ExpertEpisodeTest, VariedDemosSolveTheTaskAndTheirSeedFixesThem) {
   EXPECT_EQ(RunExpertEpisode(&scene, 7, zero).actions, exact.actions);
 }
 
+TEST_P(ExpertEpisodeTest, PerturbedRunsRecordTheExpertsCorrectionAndStillSolveTheTask) {
+  ArmScene scene(ArmDesignByName(GetParam()), Task("spatial", 0));
+  PerturbationParams p;
+  p.share = 0.15;
+  p.seed = 4;
+  const EpisodeResult r = RunExpertEpisode(&scene, kDemoStateBase + 3, {}, p);
+  EXPECT_TRUE(r.success) << GetParam() << " in " << r.steps << " steps";
+  ASSERT_EQ(r.labels.size(), r.actions.size());
+  EXPECT_GT(r.perturbed_steps, 0);
+  int differ = 0;
+  for (size_t i = 0; i < r.actions.size(); ++i) differ += r.actions[i] != r.labels[i] ? 1 : 0;
+  EXPECT_EQ(differ, r.perturbed_steps);
+  // The replay executes the perturbed commands (so it reaches the same end) and records labels.
+  std::vector<Action> actions = r.actions, labels = r.labels;
+  DropNoOps(&actions, &labels);
+  const learning::Demo d =
+      ReplayAndRecord(&scene, kDemoStateBase + 3, actions, nullptr, {}, {}, labels);
+  EXPECT_TRUE(d.success);
+  for (int t = 0; t < d.num_steps; ++t) {
+    for (int k = 0; k < d.action_dim; ++k) {
+      ASSERT_EQ(d.actions[t * d.action_dim + k], static_cast<float>(labels[t][k])) << t;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Embodiments, ExpertEpisodeTest,
                          ::testing::Values("arm7", "arm6", "arm5", "hand"));
 
