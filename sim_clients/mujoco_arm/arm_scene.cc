@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -100,9 +102,8 @@ std::array<double, 3> ArmScene::SiteSize(int site) const {
   return {s[0], s[1], s[2]};
 }
 
-void ArmScene::Place(const TaskObject& t, uint64_t* rng) {
+void ArmScene::Place(const TaskObject& t, const Placement& p, uint64_t* rng) {
   const SceneObject& o = t.object;
-  const Placement& p = t.placement;
   const mjModel* m = robot_.model();
   mjData* d = robot_.data();
   double x = 0, y = 0, z = 0;
@@ -172,8 +173,25 @@ void ArmScene::Reset(int index) {
   uint64_t rng = Fnv(task_.suite.data(), task_.suite.size());
   rng = Fnv(&task_.id, sizeof task_.id, rng);
   rng = Fnv(&index, sizeof index, rng);
-  for (const TaskObject& t : task_.objects) {
-    if (IsMovable(t.object.kind)) Place(t, &rng);
+  // Each shuffle group's regions go to its members in a permutation drawn for this state.
+  std::vector<Placement> placements;
+  for (const TaskObject& t : task_.objects) placements.push_back(t.placement);
+  std::map<int, std::vector<size_t>> groups;
+  for (size_t i = 0; i < placements.size(); ++i) {
+    if (placements[i].shuffle_group > 0) groups[placements[i].shuffle_group].push_back(i);
+  }
+  for (const auto& [group, members] : groups) {
+    std::vector<size_t> order = members;
+    for (size_t k = order.size(); k > 1; --k) {
+      const auto j = static_cast<size_t>(Uniform(&rng, 0, static_cast<double>(k)));
+      std::swap(order[k - 1], order[std::min(j, k - 1)]);
+    }
+    for (size_t k = 0; k < members.size(); ++k) {
+      placements[members[k]] = task_.objects[order[k]].placement;
+    }
+  }
+  for (size_t i = 0; i < task_.objects.size(); ++i) {
+    if (IsMovable(task_.objects[i].object.kind)) Place(task_.objects[i], placements[i], &rng);
   }
 }
 

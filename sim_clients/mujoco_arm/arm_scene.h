@@ -15,8 +15,9 @@ class ArmScene {
  public:
   ArmScene(const ArmDesign& design, const TaskSpec& task);
 
-  // Robot home, objects in initial state `index` (0..kInitialStatesPerTask-1): sampled from the
-  // placement regions with a seed of suite, task and index alone, so fixed and shared by arms.
+  // Robot home, objects in initial state `index` (evaluation 0..kInitialStatesPerTask-1, demos
+  // from kDemoStateBase): sampled from the placement regions with a seed of suite, task and index
+  // alone, so fixed and shared by arms.
   void Reset(int index);
   bool Holds(const Predicate& p) const;
   bool Success() const;  // every atom of the goal
@@ -41,7 +42,7 @@ class ArmScene {
   const TaskSpec& task() const { return task_; }
 
  private:
-  void Place(const TaskObject& t, uint64_t* rng);
+  void Place(const TaskObject& t, const Placement& p, uint64_t* rng);
 
   TaskSpec task_;
   ArmRobot robot_;

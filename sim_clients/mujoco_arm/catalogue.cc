@@ -68,7 +68,8 @@ TaskObject Grocery(const std::string& kind, Placement p) {
       {"salad_dressing", {ObjectKind::kCylinder, {0.022, 0.022, 0.065}, "0.95 0.9 0.6 1"}},
       {"bbq_sauce", {ObjectKind::kCylinder, {0.022, 0.022, 0.06}, "0.35 0.15 0.08 1"}},
       {"ketchup", {ObjectKind::kBox, {0.02, 0.03, 0.065}, "0.8 0.05 0.05 1"}},
-      {"tomato_sauce", {ObjectKind::kCylinder, {0.028, 0.028, 0.038}, "0.9 0.35 0.25 1"}},
+      // A squat pale can: the alphabet soup's red can would look the same to the camera.
+      {"tomato_sauce", {ObjectKind::kCylinder, {0.033, 0.033, 0.026}, "0.95 0.78 0.7 1"}},
       {"butter", {ObjectKind::kBox, {0.022, 0.04, 0.016}, "0.95 0.85 0.3 1"}},
       {"milk", {ObjectKind::kBox, {0.03, 0.03, 0.07}, "0.95 0.95 0.98 1"}},
       {"chocolate_pudding", {ObjectKind::kBox, {0.025, 0.03, 0.02}, "0.45 0.25 0.1 1"}},

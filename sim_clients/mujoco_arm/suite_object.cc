@@ -1,5 +1,7 @@
-// LIBERO-Object: one grocery item picked among six and put in the basket; the target starts at
-// the same place in every task, only the object differs.
+// LIBERO-Object: one grocery item picked among six and put in the basket. LIBERO's target starts
+// in one of two regions that distractors occupy in other tasks, with +-2.5 cm jitter; here the six
+// objects trade the six regions per initial state, so only the instruction tells which to pick
+// (LIBERO's two target regions would still let a policy that ignores the words reach 50%).
 
 #include "sim_clients/mujoco_arm/catalogue.h"
 #include "sim_clients/mujoco_arm/suites.h"
@@ -24,12 +26,15 @@ std::vector<TaskSpec> ObjectSuite() {
        "alphabet_soup"},
       {"orange_juice", "butter", "chocolate_pudding", "bbq_sauce", "ketchup", "salad_dressing"},
   };
-  const Placement regions[6] = {At(-0.12, 0.05, 0.015, -0.5, 0.5),
-                                At(-0.22, -0.06),
-                                At(-0.02, 0.15),
-                                At(-0.23, 0.17),
-                                At(0.07, 0.06),
-                                At(-0.12, 0.2)};
+  constexpr double kJitter = 0.025;  // LIBERO's regions are 5 cm squares
+  constexpr int kShuffled = 1;
+  Placement regions[6] = {At(-0.12, 0.05, kJitter, -0.5, 0.5),
+                          At(-0.22, -0.06, kJitter),
+                          At(-0.02, 0.15, kJitter),
+                          At(-0.23, 0.17, kJitter),
+                          At(0.07, 0.06, kJitter),
+                          At(-0.12, 0.2, kJitter)};
+  for (Placement& p : regions) p.shuffle_group = kShuffled;
   std::vector<TaskSpec> tasks;
   for (int i = 0; i < 10; ++i) {
     TaskSpec t;

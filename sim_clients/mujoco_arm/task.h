@@ -17,6 +17,9 @@ struct Placement {
   std::string ref;                        // object (kOnObject) or site (kInRegion)
   double x0 = 0, x1 = 0, y0 = 0, y1 = 0;  // kTable: metres, table frame; else a jitter box
   double yaw0 = 0, yaw1 = 0;
+  // kTable objects of one group (> 0) trade regions per initial state, so where an object starts
+  // says nothing about which one the instruction names.
+  int shuffle_group = 0;
 };
 
 struct TaskObject {
