@@ -30,6 +30,7 @@ int Run(const EvalNavOptions& o) {
       o.limit > 0 ? std::min<size_t>(o.limit, split.episodes.size()) : split.episodes.size();
   std::printf("| agent | protocol | episodes | NE | SR | OSR | TL | SPL | nDTW | SDTW |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  std::vector<nav::ActionMix> mixes;
   for (const std::string& name : o.agents) {
     for (bool oracle_stop : {false, true}) {
       nav::Agent agent;
@@ -58,8 +59,18 @@ int Run(const EvalNavOptions& o) {
                   name.c_str(), oracle_stop ? "UniVLA (ends at oracle success)" : "VLN-CE", m.count,
                   m.navigation_error, m.success, m.oracle_success, m.trajectory_length, m.spl,
                   m.ndtw, m.sdtw);
+      if (name == "expert" && !oracle_stop) mixes.push_back(evaluator.expert_mix());
       std::fflush(stdout);
     }
+  }
+  for (const nav::ActionMix& x : mixes) {
+    const double n = std::max<long>(1, x.actions()), e = std::max(1, x.episodes);
+    std::printf(
+        "\nexpert actions (VLN-CE protocol): forward %.1f%%, left %.1f%%, right %.1f%%, stop "
+        "%.1f%%; episodes with a turn-forward-opposite-turn zigzag %.1f%%, with a blocked or "
+        "deflected forward step %.1f%% (%ld steps)\n",
+        100 * x.forward / n, 100 * x.left / n, 100 * x.right / n, 100 * x.stop / n,
+        100 * x.zigzag_episodes / e, 100 * x.blocked_episodes / e, x.blocked);
   }
   return 0;
 }

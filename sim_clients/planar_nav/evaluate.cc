@@ -37,6 +37,7 @@ EpisodeMetrics Evaluator::Run(const Episode& episode, const GroundTruth& gt, con
     const Rollout r = RunExpert(&house.world, GeodesicField(house.expert_graph, episode.goal), ep);
     in.positions = r.positions;
     in.stop_called = r.stopped;
+    expert_mix_.Add(r);
   } else {
     in.positions.push_back(episode.start.position);
     for (int step = 0; step < params_.max_steps; ++step) {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "sim_clients/planar_nav/episodes.h"
+#include "sim_clients/planar_nav/expert.h"
 #include "sim_clients/planar_nav/geodesic.h"
 #include "sim_clients/planar_nav/house.h"
 #include "sim_clients/planar_nav/metrics.h"
@@ -35,11 +36,14 @@ class Evaluator {
   explicit Evaluator(const EvalParams& params = {}) : params_(params) {}
   // Scores `agent` on one episode; nullptr runs the shortest-path expert.
   EpisodeMetrics Run(const Episode& episode, const GroundTruth& gt, const Agent* agent);
+  // The expert's moves over the episodes Run gave it so far.
+  const ActionMix& expert_mix() const { return expert_mix_; }
 
  private:
   House& HouseOf(uint64_t seed);
   EvalParams params_;
   std::map<uint64_t, std::shared_ptr<House>> houses_;
+  ActionMix expert_mix_;
 };
 
 }  // namespace anyact::sim::nav

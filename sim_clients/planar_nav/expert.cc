@@ -5,13 +5,42 @@
 
 namespace anyact::sim::nav {
 
-Action ActionTowards(const Pose& pose, Vec2 target, const WorldParams& world) {
+namespace {
+
+// Whether the agent fits along the straight line from a to b with `margin` to spare.
+bool InSight(const World& world, Vec2 a, Vec2 b, double margin) {
+  const double length = Distance(a, b);
+  const int samples = 1 + static_cast<int>(length / 0.05);
+  for (int i = 1; i <= samples; ++i) {
+    const double t = static_cast<double>(i) / samples;
+    if (!world.IsFree(a + (b - a) * t, margin)) return false;
+  }
+  return true;
+}
+
+// The farthest plan point from `next` on, within the lookahead along the path, in sight.
+size_t SightTarget(const World& world, const std::vector<Vec2>& plan, size_t next, Vec2 from,
+                   const ExpertParams& p) {
+  size_t best = next;
+  double along = Distance(from, plan[next]);
+  for (size_t k = next + 1; k < plan.size(); ++k) {
+    along += Distance(plan[k - 1], plan[k]);
+    if (along > p.lookahead || !InSight(world, from, plan[k], p.sight_margin)) break;
+    best = k;
+  }
+  return best;
+}
+
+}  // namespace
+
+Action ActionTowards(const Pose& pose, Vec2 target, const WorldParams& world,
+                     double turn_threshold) {
   const Vec2 delta = target - pose.position;
   const double heading = std::atan2(delta.y, delta.x);
   const double error = std::remainder(heading - pose.yaw, 2 * std::numbers::pi);
-  const double half_turn = world.turn_angle * std::numbers::pi / 360.0;
-  if (error > half_turn) return Action::kTurnLeft;
-  if (error < -half_turn) return Action::kTurnRight;
+  const double threshold = turn_threshold * world.turn_angle * std::numbers::pi / 180.0;
+  if (error > threshold) return Action::kTurnLeft;
+  if (error < -threshold) return Action::kTurnRight;
   return Action::kMoveForward;
 }
 
@@ -29,9 +58,11 @@ Rollout RunExpert(World* world, const GeodesicField& field, const ExpertParams& 
     }
     Action a = Action::kStop;
     if (plan.size() >= 2 && Distance(pose.position, field.goal()) > params.stop_distance) {
-      a = ActionTowards(pose, plan[next], world->params());
+      const size_t target = SightTarget(*world, plan, next, pose.position, params);
+      a = ActionTowards(pose, plan[target], world->params(), params.turn_threshold);
     }
     const bool blocked = world->Step(a);
+    r.blocked_forward += blocked && a == Action::kMoveForward ? 1 : 0;
     r.actions.push_back(a);
     r.positions.push_back(world->pose().position);
     if (a == Action::kStop) {
@@ -47,6 +78,26 @@ Rollout RunExpert(World* world, const GeodesicField& field, const ExpertParams& 
     }
   }
   return r;
+}
+
+void ActionMix::Add(const Rollout& r) {
+  bool zigzag = false;
+  for (size_t i = 0; i < r.actions.size(); ++i) {
+    const Action a = r.actions[i];
+    forward += a == Action::kMoveForward;
+    left += a == Action::kTurnLeft;
+    right += a == Action::kTurnRight;
+    stop += a == Action::kStop;
+    if (i + 2 < r.actions.size() && r.actions[i + 1] == Action::kMoveForward) {
+      const Action c = r.actions[i + 2];
+      zigzag |= (a == Action::kTurnLeft && c == Action::kTurnRight) ||
+                (a == Action::kTurnRight && c == Action::kTurnLeft);
+    }
+  }
+  blocked += r.blocked_forward;
+  ++episodes;
+  zigzag_episodes += zigzag;
+  blocked_episodes += r.blocked_forward > 0;
 }
 
 }  // namespace anyact::sim::nav

@@ -89,5 +89,27 @@ TEST(ExpertTest, ReachesEveryGoalOnANearlyShortestPath) {
   EXPECT_GE(means.spl, 0.95) << "mean SPL " << means.spl;
 }
 
+// The expert walks as a person does: mostly forward (R2R's oracle paths are about 68% forward),
+// rarely a turn, one step and the opposite turn (it once zigzagged in 99% of episodes).
+TEST(ExpertTest, WalksMostlyForwardWithoutZigzags) {
+  ActionMix mix;
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    const FloorPlan plan = GenerateFloorPlan(seed);
+    World world(plan);
+    NavGraph expert_graph(plan, ExpertGeodesicParams());
+    std::mt19937_64 rng(seed * 11);
+    for (int k = 0; k < 10; ++k) {
+      const Vec2 start = FreePoint(world, rng), goal = FreePoint(world, rng);
+      if (Distance(start, goal) < 3) continue;  // R2R's goals are 5-20 m away
+      world.Reset({start, std::uniform_real_distribution<double>(-3.14, 3.14)(rng)});
+      mix.Add(RunExpert(&world, GeodesicField(expert_graph, goal)));
+    }
+  }
+  ASSERT_GT(mix.episodes, 30);
+  EXPECT_GE(static_cast<double>(mix.forward) / mix.actions(), 0.6);
+  EXPECT_LE(static_cast<double>(mix.zigzag_episodes) / mix.episodes, 0.4)
+      << mix.zigzag_episodes << " of " << mix.episodes;
+}
+
 }  // namespace
 }  // namespace anyact::sim::nav
