@@ -155,6 +155,15 @@ int Run(TrainLamOptions o) {
   UseThreadsFor(ComputePhase::kConvolution, o.threads);
   torch::manual_seed(o.seed);
   const fs::path out(o.out);
+  // A finished or interrupted run is never overwritten by accident.
+  if (!o.resume && !o.force && fs::exists(out) && !fs::is_empty(out)) {
+    throw core::ConfigError("train lam", "--out", o.out,
+                            "holds an earlier run; give --resume to continue it or --force to "
+                            "start over");
+  }
+  if (o.resume && o.force) {
+    throw core::ConfigError("train lam", "--force", "true", "contradicts --resume; give one");
+  }
   fs::create_directories(out);
   const bool resuming = o.resume && fs::exists(out / "checkpoint.pt");
   const fs::path init = resuming ? out : fs::path(o.init);
@@ -270,6 +279,8 @@ int Run(TrainLamOptions o) {
   if (resuming) {
     torch::load(opt, (out / "optimizer.pt").string());
     step = ReadStep(out / "step.txt");
+    std::printf("train lam: resuming %s from step %lld of %lld\n", o.out.c_str(),
+                static_cast<long long>(step), static_cast<long long>(o.steps));
     KeepCsvRowsUpTo(out / "losses.csv", step);  // rows after the checkpoint will be redone
     torch::manual_seed(o.seed + static_cast<uint64_t>(step));  // new batches, still seeded
   }

@@ -60,6 +60,7 @@ void AddTrainLamOptions(CLI::App* sub, TrainLamOptions* o) {
   sub->add_option("--checkpoint-every", o->checkpoint_every, "steps per checkpoint")
       ->capture_default_str();
   sub->add_flag("--resume", o->resume, "continue from --out's checkpoint");
+  sub->add_flag("--force", o->force, "start over in an --out that holds an earlier run");
   sub->add_option("--threads", o->threads, "BLAS threads")->capture_default_str();
   sub->add_flag("!--no-probe", o->probe, "skip the probe table at the end (lam probe makes one)");
 }

@@ -32,7 +32,8 @@ struct TrainLamOptions {
   int64_t dead_after = 50, max_words = 24;
   int64_t log_every = 20, checkpoint_every = 200;
   bool resume = false;
-  bool probe = true;  // the probe table after training (lam probe gives cross-validated ones)
+  bool force = false;  // start over in an --out that holds a run
+  bool probe = true;   // the probe table after training (lam probe gives cross-validated ones)
   int threads = 2;
   std::set<std::string> given;  // the size flags set on the command line
 };

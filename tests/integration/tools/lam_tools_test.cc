@@ -86,10 +86,18 @@ TEST_F(LamToolsTest, TrainsBothStagesLabelsTheDatasetsAndInspects) {
   EXPECT_NE(log.find("| arm7 | 20.000000 | 20 | 2 |"), std::string::npos) << log;
   EXPECT_NE(log.find("| hand |"), std::string::npos) << log;
 
+  // The same command again, without --resume or --force, is refused and changes nothing.
+  const std::string csv_before = Slurp(dir_ + "/s1/losses.csv");
+  EXPECT_EQ(Run(Train("1", "s1")), 2);
+  EXPECT_NE(Slurp(last_log_).find("--resume"), std::string::npos) << Slurp(last_log_);
+  EXPECT_EQ(Slurp(dir_ + "/s1/losses.csv"), csv_before);
+
   // Resume to 10 steps: the CSV continues without repeating a step.
   auto more = Train("1", "s1", {"--resume"});
   more[std::find(more.begin(), more.end(), "--steps") - more.begin() + 1] = "10";
   ASSERT_EQ(Run(more), 0) << Slurp(last_log_);
+  EXPECT_NE(Slurp(last_log_).find("resuming"), std::string::npos) << Slurp(last_log_);
+  EXPECT_NE(Slurp(last_log_).find("from step 6 of 10"), std::string::npos) << Slurp(last_log_);
   std::ifstream csv(dir_ + "/s1/losses.csv");
   std::string line;
   std::getline(csv, line);
