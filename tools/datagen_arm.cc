@@ -153,6 +153,9 @@ int Run(const DatagenArmOptions& o) {
     return RunWorker(o, k);
   }
   const std::vector<ArmJob> jobs = ListArmJobs(o.jobs);
+  // The output's folder is made here, as the other verbs do, not left for a worker to fail on.
+  const fs::path parent = fs::path(o.out).parent_path();
+  if (!parent.empty()) fs::create_directories(parent);
   const Settings settings = SettingsOf(o);
   CheckSettings("datagen arm", o.out, settings);
   for (int k = 0; k < 64; ++k) CheckSettings("datagen arm", PartPath(o.out, k), settings);

@@ -14,6 +14,7 @@
 #include "sim_clients/planar_nav/episode_io.h"
 #include "sim_clients/planar_nav/house.h"
 #include "sim_clients/planar_nav/walkers.h"
+#include "tools/dataset_settings.h"
 #include "tools/nav_options.h"
 #include "tools/verbs.h"
 #include "transport/messages.h"
@@ -72,12 +73,19 @@ int Run(const DatagenNavOptions& o) {
   const nav::Split split = nav::ReadSplit(o.episodes, o.split);
   const size_t n =
       o.limit > 0 ? std::min<size_t>(o.limit, split.episodes.size()) : split.episodes.size();
-  auto writer = std::filesystem::exists(o.out)
-                    ? learning::DatasetWriter::Append(o.out)
-                    : learning::DatasetWriter::Create(o.out, {{"env", "planar_nav"},
-                                                              {"split", o.split},
-                                                              {"episodes", o.episodes},
-                                                              {"generator", "anyact datagen nav"}});
+  // What makes two demos of one file comparable; a resume with other values is refused.
+  const Settings settings = {{"generator", "anyact datagen nav"},
+                             {"split", o.split},
+                             {"episodes", o.episodes},
+                             {"size", std::to_string(o.size)},
+                             {"distractors", std::to_string(o.distractors)}};
+  CheckSettings("datagen nav", o.out, settings);
+  const std::filesystem::path parent = std::filesystem::path(o.out).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  Settings attributes = settings;
+  attributes["env"] = "planar_nav";
+  auto writer = std::filesystem::exists(o.out) ? learning::DatasetWriter::Append(o.out)
+                                               : learning::DatasetWriter::Create(o.out, attributes);
   const size_t first = static_cast<size_t>(writer.size());
   if (first > 0)
     std::fprintf(stderr, "datagen nav: %s holds %zu demos; resuming\n", o.out.c_str(), first);

@@ -69,7 +69,7 @@ TEST(DatagenArmTest, EveryTaskOfAWorkerGetsRenderedFrames) {
   const std::string dir = ::testing::TempDir() + "anyact_datagen_arm_tasks";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  const std::string file = dir + "/arm7_tasks.h5";
+  const std::string file = dir + "/not/yet/arm7_tasks.h5";  // datagen makes the folders
   auto datagen = core::Subprocess::Start(
       {ANYACT_BIN, "datagen",   "arm", "--embodiment", "arm7", "--suite",   "spatial", "--task",
        "0",        "1",         "2",   "--demos",      "1",    "--workers", "1",       "--size",

@@ -62,6 +62,23 @@ TEST(DatagenNavTest, WritesExpertRolloutsAsDemosAndResumes) {
   EXPECT_EQ(drawn.actions, plain.actions);
   ASSERT_EQ(drawn.frames.size(), plain.frames.size());
   EXPECT_NE(drawn.frames, plain.frames);
+
+  // Resuming with another split, size or walker count is refused and leaves the file as it was.
+  const auto size_before = std::filesystem::file_size(file);
+  for (const std::vector<std::string>& other :
+       {std::vector<std::string>{"--split", "train", "--size", "32"},
+        std::vector<std::string>{"--split", "val_unseen", "--size", "64"},
+        std::vector<std::string>{"--split", "val_unseen", "--size", "32", "--distractors", "1"}}) {
+    std::vector<std::string> args = {"/bin/sh",    "-c",         "exec \"$0\" \"$@\" 2>&1",
+                                     ANYACT_BIN,   "datagen",    "nav",
+                                     "--episodes", dir + "/r2r", "--limit",
+                                     "6",          "--out",      file};
+    args.insert(args.end(), other.begin(), other.end());
+    auto refused = core::Subprocess::Start(args, dir + ".refused.txt");
+    EXPECT_EQ(refused.Wait(120s), 2) << other[1] << " " << other[3];
+    EXPECT_EQ(std::filesystem::file_size(file), size_before);
+    EXPECT_EQ(learning::DatasetReader::Open(file).size(), 4);
+  }
 }
 
 }  // namespace
