@@ -16,6 +16,7 @@
 
 #include "core/subprocess.h"
 #include "tests/integration/transport/samples.h"
+#include "tests/support/anyact_runs.h"
 
 namespace anyact::tools {
 namespace {
@@ -23,27 +24,9 @@ namespace {
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
-std::string Read(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using anyact::testing::ReadFile;
 
-// One seeded models folder for every case of this process (ctest runs each case in its own, maybe
-// in parallel), removed when the process ends.
-const std::string& Models() {
-  static const std::string* dir = [] {
-    auto* d =
-        new std::string(::testing::TempDir() + "eval_live_models_" + std::to_string(getpid()));
-    fs::remove_all(*d);
-    auto init = core::Subprocess::Start({ANYACT_BIN, "models", "init", "--out", *d, "--seed", "3"});
-    EXPECT_EQ(init.Wait(120s), 0);
-    std::atexit([] { fs::remove_all(Models()); });
-    return d;
-  }();
-  return *dir;
-}
+const std::string& Models() { return anyact::testing::SeededModels("eval_live"); }
 
 // A row of the per-episode table: | embodiment | suite | episode | task | trial | success |
 // steps | state hash | metrics |, keyed by embodiment and episode id.
@@ -87,8 +70,8 @@ std::map<std::string, Row> EpisodeRows(const std::string& out) {
 std::string Anyact(std::vector<std::string> args, const std::string& out_path) {
   args.insert(args.begin(), ANYACT_BIN);
   auto p = core::Subprocess::Start(args, out_path);
-  EXPECT_EQ(p.Wait(240s), 0) << Read(out_path);
-  return Read(out_path);
+  EXPECT_EQ(p.Wait(240s), 0) << ReadFile(out_path);
+  return ReadFile(out_path);
 }
 
 // Every episode's outcome live equals its outcome offline.
@@ -197,7 +180,7 @@ int AnyactWithErrors(const std::string& args, std::string* out) {
   auto p = core::Subprocess::Start(
       {"/bin/sh", "-c", std::string(ANYACT_BIN) + " " + args + " 2>&1"}, path);
   const int rc = p.Wait(30s);
-  *out = Read(path);
+  *out = ReadFile(path);
   return rc;
 }
 

@@ -24,6 +24,7 @@
 
 #include "core/subprocess.h"
 #include "tests/integration/transport/samples.h"
+#include "tests/support/anyact_runs.h"
 #include "transport/transport.h"
 
 namespace anyact::tools {
@@ -33,25 +34,9 @@ using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 using transport::Vendor;
 
-std::string Read(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using anyact::testing::ReadFile;
 
-// One seeded models folder per process: ctest runs each case as its own process, in parallel.
-const std::string& Models() {
-  static const std::string dir = [] {
-    const std::string d = ::testing::TempDir() + "faults_test_models_" + std::to_string(getpid());
-    fs::remove_all(d);
-    auto init = core::Subprocess::Start({ANYACT_BIN, "models", "init", "--out", d, "--seed", "3"},
-                                        d + ".out");
-    EXPECT_EQ(init.Wait(120s), 0) << Read(d + ".out");
-    return d;
-  }();
-  return dir;
-}
+const std::string& Models() { return anyact::testing::SeededModels("faults_test"); }
 
 std::string CaseDir(const std::string& name) {
   const std::string d = ::testing::TempDir() + "faults_" + name + "_" + std::to_string(getpid());
@@ -93,13 +78,13 @@ bool WaitUntil(core::Duration timeout, const std::function<bool()>& done) {
 }
 
 bool LogHas(const std::string& log, const std::string& text) {
-  return Read(log).find(text) != std::string::npos;
+  return ReadFile(log).find(text) != std::string::npos;
 }
 
 // "stopped: ... N rejected by the transport, M by the model host", from the server's last line.
 std::optional<uint64_t> TransportRejected(const std::string& server_log) {
   std::smatch m;
-  const std::string text = Read(server_log);
+  const std::string text = ReadFile(server_log);
   if (!std::regex_search(text, m, std::regex(R"((\d+) rejected by the transport)"))) return {};
   return std::stoull(m[1]);
 }
@@ -245,14 +230,14 @@ TEST(FaultsTest, ServerKilledMidEpisodeClientsHoldThenResumeWithANewServer) {
                             first_episode_replies = observer.Replies(kArm7);
                           return observer.Replies(kArm7) >= first_episode_replies + 5;
                         }))
-      << observer.Summary() << Read(dir + "/server1.log");
+      << observer.Summary() << ReadFile(dir + "/server1.log");
   ASSERT_EQ(observer.Ends(kArm7), 1u) << "the wall-clock robot's second episode must be running";
   ASSERT_LT(observer.Ends(kArm6), 3u) << "the sim-clock robot must still have steps to run";
   server.Signal(SIGKILL);
   EXPECT_EQ(server.Wait(10s), 128 + SIGKILL);
   // What the robots print from now on.
-  const size_t arm_from = Read(arm_log).size(), sim_from = Read(sim_log).size();
-  auto since = [](const std::string& log, size_t from) { return Read(log).substr(from); };
+  const size_t arm_from = ReadFile(arm_log).size(), sim_from = ReadFile(sim_log).size();
+  auto since = [](const std::string& log, size_t from) { return ReadFile(log).substr(from); };
   // Both notice: no reply within the deadline.
   const char* kHolding = "holding until a server answers";
   EXPECT_TRUE(WaitUntil(60s,
@@ -260,14 +245,14 @@ TEST(FaultsTest, ServerKilledMidEpisodeClientsHoldThenResumeWithANewServer) {
                           return since(arm_log, arm_from).find(kHolding) != std::string::npos &&
                                  since(sim_log, sim_from).find(kHolding) != std::string::npos;
                         }))
-      << Read(arm_log) << Read(sim_log);
+      << ReadFile(arm_log) << ReadFile(sim_log);
   auto server2 = StartServer("cyclonedds", domain, dir + "/server2.log");
   EXPECT_TRUE(
       WaitUntil(150s, [&] { return observer.Ends(kArm7) == 3 && observer.Ends(kArm6) == 3; }))
       << observer.Summary() << "\n"
-      << Read(arm_log) << Read(sim_log) << Read(dir + "/server2.log");
-  EXPECT_EQ(arm.Wait(60s), 0) << Read(arm_log);
-  EXPECT_EQ(sim.Wait(60s), 0) << Read(sim_log);
+      << ReadFile(arm_log) << ReadFile(sim_log) << ReadFile(dir + "/server2.log");
+  EXPECT_EQ(arm.Wait(60s), 0) << ReadFile(arm_log);
+  EXPECT_EQ(sim.Wait(60s), 0) << ReadFile(sim_log);
   // They resumed with the new server's replies.
   const std::string arm_after = since(arm_log, arm_from), sim_after = since(sim_log, sim_from);
   const char* kResuming = "the server answers again; resuming";
@@ -281,7 +266,7 @@ TEST(FaultsTest, ServerKilledMidEpisodeClientsHoldThenResumeWithANewServer) {
   EXPECT_GT(held_after_kill, 0) << arm_after;
   for (const msg::EpisodeEvent& e : observer.EndEvents(kArm6)) EXPECT_EQ(e.steps, 200u);
   server2.Signal(SIGTERM);
-  EXPECT_EQ(server2.Wait(30s), 0) << Read(dir + "/server2.log");
+  EXPECT_EQ(server2.Wait(30s), 0) << ReadFile(dir + "/server2.log");
 }
 
 // One robot dies (SIGKILL) mid-episode: the server and the other robots carry on to the end.
@@ -304,7 +289,7 @@ TEST(FaultsTest, ClientKilledMidEpisodeOthersFinish) {
       {"--nav", "val_unseen", "--nav-scale", "0.01", "--trials", "12", "--max-steps", "25"},
       dir + "/nav.log");
   ASSERT_TRUE(WaitUntil(120s, [&] { return observer.Replies(kArm6) >= 3; }))
-      << observer.Summary() << Read(dir + "/server.log");
+      << observer.Summary() << ReadFile(dir + "/server.log");
   victim.Signal(SIGKILL);
   EXPECT_EQ(victim.Wait(10s), 128 + SIGKILL);
   const uint64_t arm_replies = observer.Replies(kArm7), nav_replies = observer.Replies(kNav);
@@ -313,17 +298,17 @@ TEST(FaultsTest, ClientKilledMidEpisodeOthersFinish) {
   EXPECT_TRUE(
       WaitUntil(150s, [&] { return observer.Ends(kArm7) == 2 && observer.Ends(kNav) == 12; }))
       << observer.Summary() << "\n"
-      << Read(dir + "/arm7.log") << Read(dir + "/nav.log") << Read(dir + "/server.log");
-  EXPECT_EQ(arm.Wait(60s), 0) << Read(dir + "/arm7.log");
-  EXPECT_EQ(nav.Wait(60s), 0) << Read(dir + "/nav.log");
+      << ReadFile(dir + "/arm7.log") << ReadFile(dir + "/nav.log") << ReadFile(dir + "/server.log");
+  EXPECT_EQ(arm.Wait(60s), 0) << ReadFile(dir + "/arm7.log");
+  EXPECT_EQ(nav.Wait(60s), 0) << ReadFile(dir + "/nav.log");
   // The server kept answering the others after the kill, and is still up.
   EXPECT_GT(observer.Replies(kArm7), arm_replies);
   EXPECT_GT(observer.Replies(kNav), nav_replies);
   EXPECT_LT(observer.Ends(kArm6), 3u);
-  ASSERT_TRUE(server.Running()) << Read(dir + "/server.log");
+  ASSERT_TRUE(server.Running()) << ReadFile(dir + "/server.log");
   server.Signal(SIGTERM);
   EXPECT_EQ(server.Wait(30s), 0);
-  EXPECT_TRUE(LogHas(dir + "/server.log", "requests served")) << Read(dir + "/server.log");
+  EXPECT_TRUE(LogHas(dir + "/server.log", "requests served")) << ReadFile(dir + "/server.log");
 }
 
 // Replies injected by this process for every request the robot sends, while that request is
@@ -400,15 +385,15 @@ TEST(FaultsTest, StaleAndForeignRepliesAreNeverExecuted) {
                          dir + "/arm7.log");
   EXPECT_TRUE(WaitUntil(150s, [&] { return observer.Ends(kArm7) == 2; }))
       << observer.Summary() << "\n"
-      << Read(dir + "/arm7.log") << Read(dir + "/server.log");
-  EXPECT_EQ(arm.Wait(60s), 0) << Read(dir + "/arm7.log");
+      << ReadFile(dir + "/arm7.log") << ReadFile(dir + "/server.log");
+  EXPECT_EQ(arm.Wait(60s), 0) << ReadFile(dir + "/arm7.log");
   std::this_thread::sleep_for(300ms);  // the last chunks
   std::lock_guard lock(mu);
   EXPECT_GE(injected, 40u);
   // Counted: the same robot's injected replies are stale.
   float stale = 0;
   for (const msg::EpisodeEvent& e : observer.EndEvents(kArm7)) stale += Metric(e, "stale_replies");
-  EXPECT_GT(stale, 0) << Read(dir + "/arm7.log");
+  EXPECT_GT(stale, 0) << ReadFile(dir + "/arm7.log");
   // Never executed: every chunk answers a request the server answered, once.
   EXPECT_GT(chunks.size(), 10u);
   for (const auto& [key, n] : chunks) {
@@ -450,7 +435,7 @@ TEST(FaultsTest, InvalidObservationsAreRejectedAndCounted) {
       transport::kObservationTopic, transport::CommandQos(), {.validate = false});
   ASSERT_TRUE(
       WaitUntil(120s, [&] { return observer.Replies(kArm6) >= 2 && observer.Replies(kNav) >= 2; }))
-      << observer.Summary() << Read(dir + "/server.log");
+      << observer.Summary() << ReadFile(dir + "/server.log");
   // A reader can drop what a new writer of the other vendor sends before their handshake is
   // through: the server answering a valid probe from this writer shows that it is.
   const uint32_t probe = msg::EmbodimentIdFromName("intruder_probe");
@@ -477,16 +462,16 @@ TEST(FaultsTest, InvalidObservationsAreRejectedAndCounted) {
   EXPECT_TRUE(
       WaitUntil(150s, [&] { return observer.Ends(kArm6) == 2 && observer.Ends(kNav) == 8; }))
       << observer.Summary() << "\n"
-      << Read(dir + "/arm6.log") << Read(dir + "/nav.log") << Read(dir + "/server.log");
-  EXPECT_EQ(arm.Wait(60s), 0) << Read(dir + "/arm6.log");
-  EXPECT_EQ(nav.Wait(60s), 0) << Read(dir + "/nav.log");
+      << ReadFile(dir + "/arm6.log") << ReadFile(dir + "/nav.log") << ReadFile(dir + "/server.log");
+  EXPECT_EQ(arm.Wait(60s), 0) << ReadFile(dir + "/arm6.log");
+  EXPECT_EQ(nav.Wait(60s), 0) << ReadFile(dir + "/nav.log");
   // Served after the bad ones, never answered them, still up.
   EXPECT_GT(observer.Replies(kArm6) + observer.Replies(kNav), replies);
   EXPECT_EQ(observer.Replies(intruder), 0u);
-  ASSERT_TRUE(server.Running()) << Read(dir + "/server.log");
+  ASSERT_TRUE(server.Running()) << ReadFile(dir + "/server.log");
   server.Signal(SIGTERM);
   EXPECT_EQ(server.Wait(30s), 0);
-  const std::string log = Read(dir + "/server.log");
+  const std::string log = ReadFile(dir + "/server.log");
   EXPECT_NE(log.find("rejected a sample"), std::string::npos) << log;
   EXPECT_EQ(TransportRejected(dir + "/server.log").value_or(0), uint64_t{kBad}) << log;
 }
@@ -510,7 +495,7 @@ TEST(FaultsTest, RawMalformedObservationsDoNotKillAFastDdsServer) {
       dir + "/nav.log");
   ASSERT_TRUE(
       WaitUntil(120s, [&] { return observer.Replies(kArm7) >= 2 && observer.Replies(kNav) >= 2; }))
-      << observer.Summary() << Read(dir + "/server.log");
+      << observer.Summary() << ReadFile(dir + "/server.log");
   // 10 with a bad boolean, 10 with a bad sequence length, then 30 back to back, 2 bad in 3.
   const std::pair<const char*, int> runs[] = {{"bool2", 10}, {"seqlen", 10}, {"mixed", 30}};
   constexpr int kBad = 10 + 10 + 20;
@@ -518,29 +503,29 @@ TEST(FaultsTest, RawMalformedObservationsDoNotKillAFastDdsServer) {
     const std::string out = dir + "/peer_" + mode + ".log";
     auto peer = core::Subprocess::Start(
         {ANYACT_RAW_PEER, mode, std::to_string(domain), std::to_string(count)}, out);
-    EXPECT_EQ(peer.Wait(90s), 0) << Read(out);
-    EXPECT_TRUE(LogHas(out, "raw peer: sent " + std::to_string(count))) << Read(out);
+    EXPECT_EQ(peer.Wait(90s), 0) << ReadFile(out);
+    EXPECT_TRUE(LogHas(out, "raw peer: sent " + std::to_string(count))) << ReadFile(out);
     ASSERT_TRUE(server.Running()) << "the server died on " << mode << ":\n"
-                                  << Read(dir + "/server.log");
+                                  << ReadFile(dir + "/server.log");
   }
   const uint64_t replies = observer.Replies(kArm7) + observer.Replies(kNav);
   EXPECT_TRUE(WaitUntil(30s, [&] { return observer.Rejected() >= kBad; })) << observer.Summary();
   EXPECT_TRUE(
       WaitUntil(150s, [&] { return observer.Ends(kArm7) == 3 && observer.Ends(kNav) == 8; }))
       << observer.Summary() << "\n"
-      << Read(dir + "/arm7.log") << Read(dir + "/nav.log") << Read(dir + "/server.log");
-  EXPECT_EQ(arm.Wait(60s), 0) << Read(dir + "/arm7.log");
-  EXPECT_EQ(nav.Wait(60s), 0) << Read(dir + "/nav.log");
+      << ReadFile(dir + "/arm7.log") << ReadFile(dir + "/nav.log") << ReadFile(dir + "/server.log");
+  EXPECT_EQ(arm.Wait(60s), 0) << ReadFile(dir + "/arm7.log");
+  EXPECT_EQ(nav.Wait(60s), 0) << ReadFile(dir + "/nav.log");
   EXPECT_GT(observer.Replies(kArm7) + observer.Replies(kNav), replies) << "served after them";
   // No malformed sample was answered: the mixed run's sample i came as robot raw_peer + i, and
   // every third one (i % 3 == 0) was well formed.
   EXPECT_EQ(observer.Replies(raw_peer), 1u);  // mixed sample 0; bool2 and seqlen: none
   for (uint32_t i = 1; i < 30; ++i)
     EXPECT_EQ(observer.Replies(raw_peer + i), i % 3 == 0 ? 1u : 0u) << "mixed sample " << i;
-  ASSERT_TRUE(server.Running()) << Read(dir + "/server.log");
+  ASSERT_TRUE(server.Running()) << ReadFile(dir + "/server.log");
   server.Signal(SIGTERM);
   EXPECT_EQ(server.Wait(30s), 0);
-  const std::string log = Read(dir + "/server.log");
+  const std::string log = ReadFile(dir + "/server.log");
   EXPECT_NE(log.find("malformed CDR"), std::string::npos) << log;
   // Each bad sample counted once, no good one among them.
   EXPECT_EQ(TransportRejected(dir + "/server.log").value_or(0), uint64_t{kBad}) << log;

@@ -15,6 +15,7 @@
 
 #include "core/subprocess.h"
 #include "tests/integration/transport/samples.h"
+#include "tests/support/anyact_runs.h"
 #include "tests/support/two_hosts.h"
 #include "transport/transport.h"
 
@@ -24,25 +25,9 @@ namespace {
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
-std::string Read(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using anyact::testing::ReadFile;
 
-// One seeded models folder for every case of this binary.
-const std::string& Models() {
-  static const std::string dir = [] {
-    // One per process: ctest runs each case as its own process, in parallel.
-    const std::string d = ::testing::TempDir() + "launch_test_models_" + std::to_string(getpid());
-    fs::remove_all(d);
-    auto init = core::Subprocess::Start({ANYACT_BIN, "models", "init", "--out", d, "--seed", "3"});
-    EXPECT_EQ(init.Wait(120s), 0);
-    return d;
-  }();
-  return dir;
-}
+const std::string& Models() { return anyact::testing::SeededModels("launch_test"); }
 
 struct Case {
   const char* name;
@@ -95,9 +80,9 @@ TEST_P(LaunchTest, ServerAndThreeRobotsRunEpisodesToTheEnd) {
       core::Subprocess::Start({ANYACT_BIN, "launch", dir + "/test.yaml", "--domain",
                                std::to_string(domain), "--logs", dir + "/logs", "--timeout", "240"},
                               dir + "/out.txt");
-  ASSERT_EQ(launch.Wait(300s), 0) << Read(dir + "/out.txt");
+  ASSERT_EQ(launch.Wait(300s), 0) << ReadFile(dir + "/out.txt");
   std::this_thread::sleep_for(500ms);
-  const std::string out = Read(dir + "/out.txt");
+  const std::string out = ReadFile(dir + "/out.txt");
   std::lock_guard lock(mutex);
   EXPECT_EQ(ends[msg::EmbodimentIdFromName("arm7")], 2) << out;
   EXPECT_EQ(ends[msg::EmbodimentIdFromName("arm6")], 1) << out;
@@ -110,8 +95,8 @@ TEST_P(LaunchTest, ServerAndThreeRobotsRunEpisodesToTheEnd) {
   EXPECT_NE(out.find("| arm6 | goal | 1 |"), std::string::npos) << out;
   EXPECT_NE(out.find("| planar_nav | val_unseen | 2 |"), std::string::npos) << out;
   // Every robot's replies came from the server: no step was held, none was stale.
-  EXPECT_NE(Read(dir + "/logs/arm7.log").find("(0 held, 0 stale replies)"), std::string::npos);
-  EXPECT_NE(Read(dir + "/logs/server.log").find("requests served"), std::string::npos);
+  EXPECT_NE(ReadFile(dir + "/logs/arm7.log").find("(0 held, 0 stale replies)"), std::string::npos);
+  EXPECT_NE(ReadFile(dir + "/logs/server.log").find("requests served"), std::string::npos);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -147,10 +132,10 @@ TEST(LaunchNetworkTest, RobotsOnAnotherHostReachTheServer) {
       {"/usr/bin/ip", "netns", "exec", hosts.b(), ANYACT_BIN, "launch", dir + "/robots.yaml",
        "--discovery", "network", "--domain", domain, "--logs", dir + "/logs", "--timeout", "150"},
       dir + "/out.txt");
-  ASSERT_EQ(launch.Wait(200s), 0) << Read(dir + "/out.txt");
+  ASSERT_EQ(launch.Wait(200s), 0) << ReadFile(dir + "/out.txt");
   server.Signal(SIGINT);
   EXPECT_EQ(server.Wait(30s), 0);
-  const std::string out = Read(dir + "/out.txt");
+  const std::string out = ReadFile(dir + "/out.txt");
   EXPECT_NE(out.find("| arm7 | spatial | 1 |"), std::string::npos) << out;
   EXPECT_NE(out.find("| planar_nav | val_unseen | 1 |"), std::string::npos) << out;
 }
