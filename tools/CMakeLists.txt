@@ -1,5 +1,5 @@
 add_executable(anyact main.cc verbs.cc echo.cc bench_transport.cc udp_pingpong.cc sim_nav.cc datagen_nav.cc datagen_nav_frames.cc eval_nav.cc
-  sim_arm.cc arm_jobs.cc eval_arm.cc datagen_arm.cc dataset_settings.cc)
+  sim_arm.cc arm_jobs.cc eval_arm.cc datagen_arm.cc dataset_settings.cc stop_signals.cc)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 target_link_libraries(anyact PRIVATE anyact_transport anyact_planar_nav anyact_mujoco_arm anyact_datasets anyact_core CLI11::CLI11
                       ${OpenCV_LIBS})

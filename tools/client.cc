@@ -1,7 +1,6 @@
 // anyact client --embodiment E --suite S | --nav SPLIT: one robot, driven by the policy server.
 
 #include <atomic>
-#include <csignal>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -22,13 +21,14 @@
 #include "learning/policy/model_folder.h"
 #include "tools/dds_options.h"
 #include "tools/eval_episodes.h"
+#include "tools/stop_signals.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
 namespace {
 
 namespace sdk = embodiments::sdk;
-std::atomic<bool> g_stop{false};
+std::atomic<bool>& g_stop = StopFlag();
 
 struct ClientOptions {
   DdsOptions dds;
@@ -229,8 +229,7 @@ void RegisterClient(CLI::App& app) {
   sub->add_flag("--force", o->force, "with --record: replace an existing file");
   AddDdsOptions(sub, &o->dds);
   SetAction(sub, [o] {
-    std::signal(SIGINT, [](int) { g_stop = true; });
-    std::signal(SIGTERM, [](int) { g_stop = true; });
+    StopOnSignals();
     return RunClient(*o);
   });
 }

@@ -1,12 +1,12 @@
 // anyact echo TOPIC: print a topic's samples live, one line each (like `ros2 topic echo`).
 
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 
 #include "core/error.h"
 #include "tools/dds_options.h"
+#include "tools/stop_signals.h"
 #include "tools/verbs.h"
 #include "transport/describe.h"
 #include "transport/transport.h"
@@ -23,7 +23,7 @@ struct EchoOptions {
   double timeout_s = 0;
 };
 
-std::atomic<bool> g_stop{false};
+std::atomic<bool>& g_stop = StopFlag();
 
 template <typename T>
 int EchoAs(const EchoOptions& o) {
@@ -80,8 +80,7 @@ void RegisterEcho(CLI::App& app) {
   sub->add_option("--timeout", o->timeout_s, "exit after this many seconds (0: no limit)");
   AddDdsOptions(sub, &o->dds);
   SetAction(sub, [o] {
-    std::signal(SIGINT, [](int) { g_stop = true; });
-    std::signal(SIGTERM, [](int) { g_stop = true; });
+    StopOnSignals();
     return Dispatch(*o);
   });
 }

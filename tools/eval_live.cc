@@ -23,6 +23,7 @@
 #include "embodiments/sdk/runner.h"
 #include "tools/dds_options.h"
 #include "tools/eval_episodes.h"
+#include "tools/stop_signals.h"
 #include "tools/verbs.h"
 #include "transport/transport.h"
 
@@ -31,7 +32,7 @@ namespace {
 
 namespace sdk = embodiments::sdk;
 using namespace std::chrono_literals;
-std::atomic<bool> g_stop{false};
+std::atomic<bool>& g_stop = StopFlag();
 
 struct EvalLiveOptions {
   DdsOptions dds;
@@ -188,8 +189,7 @@ void RegisterEvalLive(CLI::App* eval) {
       ->capture_default_str();
   AddDdsOptions(sub, &o->dds);
   SetAction(sub, [o] {
-    std::signal(SIGINT, [](int) { g_stop = true; });
-    std::signal(SIGTERM, [](int) { g_stop = true; });
+    StopOnSignals();
     return RunLive(*o);
   });
 }

@@ -20,13 +20,14 @@
 #include "core/subprocess.h"
 #include "tools/dds_options.h"
 #include "tools/launch_file.h"
+#include "tools/stop_signals.h"
 #include "tools/verbs.h"
 #include "transport/transport.h"
 
 namespace anyact::tools {
 namespace {
 
-std::atomic<bool> g_stop{false};
+std::atomic<bool>& g_stop = StopFlag();
 std::mutex g_print;
 
 struct LaunchOptions {
@@ -246,8 +247,7 @@ void RegisterLaunch(CLI::App& app) {
       ->capture_default_str();
   AddDdsOptions(sub, &o->dds);
   SetAction(sub, [o] {
-    std::signal(SIGINT, [](int) { g_stop = true; });
-    std::signal(SIGTERM, [](int) { g_stop = true; });
+    StopOnSignals();
     return Launch(*o);
   });
 }

@@ -1,19 +1,19 @@
 // anyact serve --models DIR: the policy server, until Ctrl-C.
 
 #include <atomic>
-#include <csignal>
 #include <memory>
 
 #include "core/error.h"
 #include "core/log.h"
 #include "policy_server/server.h"
 #include "tools/dds_options.h"
+#include "tools/stop_signals.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
 namespace {
 
-std::atomic<bool> g_stop{false};
+std::atomic<bool>& g_stop = StopFlag();
 
 struct ServeOptions {
   DdsOptions dds;
@@ -46,8 +46,7 @@ void RegisterServe(CLI::App& app) {
       ->capture_default_str();
   AddDdsOptions(sub, &o->dds);
   SetAction(sub, [o] {
-    std::signal(SIGINT, [](int) { g_stop = true; });
-    std::signal(SIGTERM, [](int) { g_stop = true; });
+    StopOnSignals();
     if (o->max_wait_us < 0)
       throw core::ConfigError("command line", "--max-wait-us", std::to_string(o->max_wait_us),
                               "must not be negative");

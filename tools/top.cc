@@ -1,20 +1,20 @@
 // anyact top: a live view of every robot and server on the domain, refreshed once a second.
 
 #include <atomic>
-#include <csignal>
 #include <map>
 #include <mutex>
 #include <thread>
 
 #include "core/clock.h"
 #include "tools/dds_options.h"
+#include "tools/stop_signals.h"
 #include "tools/verbs.h"
 #include "transport/transport.h"
 
 namespace anyact::tools {
 namespace {
 
-std::atomic<bool> g_stop{false};
+std::atomic<bool>& g_stop = StopFlag();
 
 struct TopOptions {
   DdsOptions dds;
@@ -118,8 +118,7 @@ void RegisterTop(CLI::App& app) {
   sub->add_flag("--plain", o->plain, "append each refresh instead of redrawing the screen");
   AddDdsOptions(sub, &o->dds);
   SetAction(sub, [o] {
-    std::signal(SIGINT, [](int) { g_stop = true; });
-    std::signal(SIGTERM, [](int) { g_stop = true; });
+    StopOnSignals();
     return Top(*o);
   });
 }
