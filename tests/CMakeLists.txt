@@ -62,9 +62,18 @@ anyact_warnings(planar_nav_bench)
 
 anyact_test(dataset_unit_test
   SOURCES unit/learning/datasets/hdf5_dataset_test.cc unit/learning/datasets/latent_labels_test.cc
+          unit/learning/datasets/patch_features_test.cc
   LIBS anyact_datasets
   LABELS unit)
 add_subdirectory(unit/learning/lam)
+add_subdirectory(unit/learning/policy)
+
+anyact_test(tools_train_policy_test
+  SOURCES integration/tools/train_policy_test.cc
+  LIBS anyact_datasets anyact_core
+  LABELS integration TIMEOUT 600)
+target_compile_definitions(tools_train_policy_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
+add_dependencies(tools_train_policy_test anyact)
 
 anyact_test(tools_datagen_nav_test
   SOURCES integration/tools/datagen_nav_test.cc

@@ -5,11 +5,14 @@ target_link_libraries(anyact PRIVATE anyact_transport anyact_planar_nav anyact_m
                       ${OpenCV_LIBS})
 anyact_warnings(anyact)
 # The LAM trainer links libtorch through anyact_lam; no other verb includes torch.
-target_sources(anyact PRIVATE train_lam.cc train_lam_options.cc label.cc lam_inspect.cc lam_probe.cc lam_curves.cc
+target_sources(anyact PRIVATE train_lam.cc train_lam_options.cc label.cc features.cc lam_inspect.cc lam_probe.cc lam_curves.cc training_run.cc train_loop.cc train_policy.cc train_actions.cc
   line_plot.cc)
 target_link_libraries(anyact PRIVATE anyact_lam)
 # The distributed system's verbs: the server, a robot client, models folders, launch files.
-target_sources(anyact PRIVATE serve.cc client.cc top.cc models_init.cc launch.cc launch_file.cc
+target_sources(anyact PRIVATE serve.cc client.cc top.cc models_init.cc instruction_texts.cc launch.cc launch_file.cc
   eval_episodes.cc eval_offline.cc eval_live.cc)
 target_link_libraries(anyact PRIVATE anyact_policy_server anyact_sdk anyact_robots anyact_decoders anyact_policy
                       yaml-cpp)
+# Manifests record the revision of the tree the binary was built from.
+set_source_files_properties(training_run.cc PROPERTIES COMPILE_DEFINITIONS
+                            ANYACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -38,8 +38,8 @@ void RunJobs(const std::vector<ArmJob>& jobs, const ArmJobOptions& o, bool progr
   int done = 0;
   for (const ArmJob& j : jobs) {
     SceneForJob(j, &scene);
-    const arm::EpisodeResult r = arm::RunExpertEpisode(scene.get(), j.init, ExpertParamsFor(j, o),
-                                                      PerturbationFor(j, o));
+    const arm::EpisodeResult r =
+        arm::RunExpertEpisode(scene.get(), j.init, ExpertParamsFor(j, o), PerturbationFor(j, o));
     std::printf("job %s %s %d %d %d %d\n", j.embodiment.c_str(), j.suite.c_str(), j.task, j.init,
                 r.success ? 1 : 0, r.steps);
     std::fflush(stdout);

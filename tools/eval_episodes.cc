@@ -123,4 +123,16 @@ void PrintEvalSummary(const std::vector<EpisodeRow>& rows) {
   }
 }
 
+void PrintTaskSummary(const std::vector<EpisodeRow>& rows) {
+  std::map<std::pair<std::string, std::string>, std::pair<int, int>> by_task;  // episodes, wins
+  for (const EpisodeRow& r : rows) {
+    auto& [episodes, wins] = by_task[{r.embodiment, r.task}];
+    ++episodes, wins += r.success;
+  }
+  std::printf("\n| embodiment | task | episodes | success rate |\n|---|---|---|---|\n");
+  for (const auto& [key, t] : by_task)
+    std::printf("| %s | %s | %d | %.1f%% (%d) |\n", key.first.c_str(), key.second.c_str(), t.first,
+                100.0 * t.second / t.first, t.second);
+}
+
 }  // namespace anyact::tools

@@ -66,5 +66,7 @@ struct EpisodeRow {
 void PrintEpisodeTable(std::vector<EpisodeRow> rows);
 // Per embodiment: episodes, success rate, mean steps and each metric's mean.
 void PrintEvalSummary(const std::vector<EpisodeRow>& rows);
+// Per embodiment and task: episodes and success rate.
+void PrintTaskSummary(const std::vector<EpisodeRow>& rows);
 
 }  // namespace anyact::tools

@@ -3,9 +3,14 @@
 // decoder are called directly, with the runner's episode ids, history tokens, fp16 embeddings
 // and temporal ensembling, so the rows equal those `anyact eval live` collects from the wire.
 
+#include <atomic>
+#include <chrono>
 #include <cstdio>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <thread>
 
 #include "core/error.h"
 #include "core/progress.h"
@@ -30,6 +35,8 @@ constexpr int kThreads = 1;
 struct EvalOfflineOptions {
   EvalSetOptions set;
   std::string embodiment;
+  int workers = 1;  // threads, each with its own simulator, model host and decoder
+  bool per_task = false;
 };
 
 // The Observation the runner sends for this step (its Send, without the clock and request ids).
@@ -120,19 +127,50 @@ int RunOffline(const EvalOfflineOptions& o) {
   sdk::EmbodimentSpec spec = sdk::LoadEmbodimentSpec(o.embodiment);
   CheckSuitesUsed({spec}, o.set);
   const std::string suite = SuiteFor(spec, o.set);
-  OfflineEpisodes runner(o, spec, suite);
+  if (o.workers < 1)
+    throw core::ConfigError("command line", "--workers", std::to_string(o.workers), ">= 1");
+  // Runners are built here, one at a time (model loading and MuJoCo's parser are not meant to
+  // run concurrently); each episode depends only on its own ids, so the split changes no row.
+  std::vector<std::unique_ptr<OfflineEpisodes>> runners;
+  for (int w = 0; w < o.workers; ++w)
+    runners.push_back(std::make_unique<OfflineEpisodes>(o, spec, suite));
   const std::vector<sim::EpisodeSpec> episodes =
-      embodiments::EpisodeList(spec, runner.env(), o.set.tasks, o.set.trials);
-  std::vector<EpisodeRow> rows;
+      embodiments::EpisodeList(spec, runners.front()->env(), o.set.tasks, o.set.trials);
+  std::vector<EpisodeRow> rows(episodes.size());
   {
     core::Progress progress(spec.name + " " + suite + " offline", int64_t(episodes.size()));
-    for (const sim::EpisodeSpec& e : episodes) {
-      rows.push_back(runner.Run(e));
-      progress.Update(int64_t(rows.size()));
+    std::atomic<size_t> next{0}, done{0};
+    std::atomic<bool> failed{false};
+    std::mutex error_mutex;
+    std::exception_ptr error;
+    auto work = [&](OfflineEpisodes* runner) {
+      for (size_t i; (i = next++) < episodes.size();) {
+        try {
+          rows[i] = runner->Run(episodes[i]);
+        } catch (...) {
+          const std::lock_guard<std::mutex> lock(error_mutex);
+          if (!error) error = std::current_exception();
+          failed = true;
+          next = episodes.size();
+        }
+        ++done;
+      }
+    };
+    std::vector<std::thread> threads;
+    for (int w = 1; w < o.workers; ++w) threads.emplace_back(work, runners[size_t(w)].get());
+    std::thread main_worker(work, runners.front().get());
+    while (done < episodes.size() && !failed) {
+      progress.Update(int64_t(done.load()));
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
     }
+    main_worker.join();
+    for (std::thread& t : threads) t.join();
+    if (error) std::rethrow_exception(error);
+    progress.Update(int64_t(done.load()));
   }
   PrintEpisodeTable(rows);
   PrintEvalSummary(rows);
+  if (o.per_task) PrintTaskSummary(rows);
   return 0;
 }
 
@@ -145,6 +183,9 @@ void RegisterEvalOffline(CLI::App* eval) {
   auto o = std::make_shared<EvalOfflineOptions>();
   sub->add_option("--embodiment", o->embodiment, "robot (a folder of embodiments/)");
   AddEvalSetOptions(sub, &o->set);
+  sub->add_option("--workers", o->workers, "episodes run at once, one thread each")
+      ->capture_default_str();
+  sub->add_flag("--per-task", o->per_task, "also print the success rate of each task");
   SetAction(sub, [o] { return RunOffline(*o); });
 }
 

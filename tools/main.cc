@@ -20,7 +20,10 @@ int main(int argc, char** argv) {
   anyact::tools::RegisterDatagen(app);
   anyact::tools::RegisterEval(app);
   anyact::tools::RegisterTrainLam(app);
+  anyact::tools::RegisterTrainPolicy(app.get_subcommand("train"));
+  anyact::tools::RegisterTrainActions(app.get_subcommand("train"));
   anyact::tools::RegisterLabel(app);
+  anyact::tools::RegisterFeatures(app);
   anyact::tools::RegisterLamInspect(app);
   anyact::tools::RegisterServe(app);
   anyact::tools::RegisterClient(app);

@@ -14,8 +14,7 @@
 #include "learning/lam/word_tokenizer.h"
 #include "learning/policy/latent_policy.h"
 #include "learning/policy/model_folder.h"
-#include "sim_clients/mujoco_arm/suites.h"
-#include "sim_clients/planar_nav/instruction_grammar.h"
+#include "tools/instruction_texts.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
@@ -29,19 +28,6 @@ struct InitOptions {
   uint64_t seed = 1;
   bool force = false;
 };
-
-// Every word the simulators' instructions use: the arm suites' and navigation's phrase table.
-std::vector<std::string> InstructionTexts() {
-  std::vector<std::string> texts;
-  for (const std::string& suite : sim::arm::SuiteNames())
-    for (const auto& task : sim::arm::Suite(suite)) texts.push_back(task.instruction);
-  for (const auto& [slot, alternatives] : sim::nav::instruction::Slots()) {
-    std::string t = alternatives;
-    for (char& c : t) c = c == '|' ? ' ' : c;
-    texts.push_back(t);
-  }
-  return texts;
-}
 
 int Init(const InitOptions& o) {
   if (o.out.empty()) throw core::ConfigError("command line", "--out", "", "names the folder");

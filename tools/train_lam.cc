@@ -27,6 +27,7 @@
 #include "learning/lam/word_tokenizer.h"
 #include "tools/line_plot.h"
 #include "tools/train_lam_options.h"
+#include "tools/training_run.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
@@ -100,24 +101,6 @@ std::unique_ptr<Backbone> PretrainBackbone(const PairDataset& data, const TrainL
   return MakeBackbone(ae->encoder());
 }
 
-// The step a checkpoint was saved at.
-int64_t ReadStep(const fs::path& path) {
-  std::ifstream in(path);
-  int64_t step = 0;
-  if (!(in >> step)) throw core::RuntimeError(path.string() + ": cannot read the step");
-  return step;
-}
-
-// Drops the CSV rows logged after a step (and keeps the header).
-void KeepCsvRowsUpTo(const fs::path& path, int64_t step) {
-  std::ifstream in(path);
-  std::string line, kept;
-  for (bool header = true; std::getline(in, line); header = false)
-    if (header || std::stoll(line.substr(0, line.find(','))) <= step) kept += line + "\n";
-  in.close();
-  std::ofstream(path, std::ios::trunc) << kept;
-}
-
 // losses.png: the curves of losses.csv (a resumed run's rows included).
 void PlotLosses(const fs::path& out) {
   const auto c = ReadCsvColumns((out / "losses.csv").string(),
@@ -155,17 +138,7 @@ int Run(TrainLamOptions o) {
   UseThreadsFor(ComputePhase::kConvolution, o.threads);
   torch::manual_seed(o.seed);
   const fs::path out(o.out);
-  // A finished or interrupted run is never overwritten by accident.
-  if (!o.resume && !o.force && fs::exists(out) && !fs::is_empty(out)) {
-    throw core::ConfigError("train lam", "--out", o.out,
-                            "holds an earlier run; give --resume to continue it or --force to "
-                            "start over");
-  }
-  if (o.resume && o.force) {
-    throw core::ConfigError("train lam", "--force", "true", "contradicts --resume; give one");
-  }
-  fs::create_directories(out);
-  const bool resuming = o.resume && fs::exists(out / "checkpoint.pt");
+  const bool resuming = PrepareOut("train lam", out, o.resume, o.force);
   const fs::path init = resuming ? out : fs::path(o.init);
 
   // Stage 2 starts from a language-conditioned stage-1 model: checked before any data is read.
@@ -306,7 +279,7 @@ int Run(TrainLamOptions o) {
   auto checkpoint = [&](int64_t s) {
     SaveLam(model, (out / "checkpoint.pt").string());
     torch::save(opt, (out / "optimizer.pt").string());
-    std::ofstream(out / "step.txt") << s << "\n";
+    WriteStep(out / "step.txt", s);
     PlotLosses(out);
   };
   model->train();

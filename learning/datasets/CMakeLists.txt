@@ -1,7 +1,7 @@
 # HDF5 demonstration datasets (robomimic/LIBERO layout) shared by the simulators.
 find_package(HDF5 REQUIRED COMPONENTS C)
 
-add_library(anyact_datasets STATIC hdf5_io.cc hdf5_dataset.cc latent_labels.cc)
+add_library(anyact_datasets STATIC hdf5_io.cc hdf5_dataset.cc latent_labels.cc patch_features.cc)
 target_include_directories(anyact_datasets PUBLIC ${PROJECT_SOURCE_DIR})
 # Plain paths rather than the directory-scoped HDF5::HDF5 target so consumers elsewhere (tests
 # that inspect files with the C API) get HDF5's headers and libraries too.

@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "learning/datasets/feature_io.h"
 #include "learning/datasets/hdf5_io.h"
 #include "learning/datasets/latent_labels.h"
 
@@ -103,6 +104,22 @@ void WriteDemo(hid_t group, const Demo& d, const std::string& where) {
                H5T_NATIVE_UINT8, d.frames.data(), true, where + "/obs");
   }
   if (d.latent.num_tokens > 0) hdf5::WriteLatent(group, d.latent, where);
+}
+
+// The index-th demo's group of a file open for writing, its path for messages and its steps.
+Handle OpenDemoForUpdate(const std::string& path, hid_t data, const std::vector<std::string>& names,
+                         int index, std::string* where, int64_t* steps) {
+  if (index < 0 || index >= static_cast<int>(names.size())) {
+    throw std::out_of_range(fmt::format("{}: demo index {} out of range, the file has {} demos",
+                                        path, index, names.size()));
+  }
+  const std::string& name = names[static_cast<size_t>(index)];
+  *where = path + ": data/" + name;
+  Handle group = Own(H5Gopen2(data, name.c_str(), H5P_DEFAULT), *where + ": cannot open group");
+  const auto n = ReadNumber<int64_t>(group.get(), "num_samples", H5T_NATIVE_INT64, *where);
+  if (!n) Malformed("{}: attribute 'num_samples' is missing", *where);
+  *steps = *n;
+  return group;
 }
 
 }  // namespace
@@ -201,20 +218,29 @@ void DatasetWriter::Write(const Demo& demo) {
 
 void DatasetWriter::WriteLatent(int index, const LatentLabels& labels) {
   if (!state_) throw std::logic_error("DatasetWriter::WriteLatent on a closed writer");
-  State& s = *state_;
-  if (index < 0 || index >= s.size) {
-    throw std::out_of_range(fmt::format("{}: demo index {} out of range, the file has {} demos",
-                                        s.path, index, s.size));
-  }
-  const std::string& name = s.names[static_cast<size_t>(index)];
-  const std::string where = s.path + ": data/" + name;
+  std::string where;
+  int64_t steps = 0;
   const Handle group =
-      Own(H5Gopen2(s.data.get(), name.c_str(), H5P_DEFAULT), where + ": cannot open group");
-  const auto steps = ReadNumber<int64_t>(group.get(), "num_samples", H5T_NATIVE_INT64, where);
-  if (!steps) Malformed("{}: attribute 'num_samples' is missing", where);
-  ValidateLatent(labels, *steps, where);
+      OpenDemoForUpdate(state_->path, state_->data.get(), state_->names, index, &where, &steps);
+  ValidateLatent(labels, steps, where);
   hdf5::WriteLatent(group.get(), labels, where);
-  if (H5Fflush(s.file.get(), H5F_SCOPE_LOCAL) < 0) Fail("{}: cannot flush", s.path);
+  if (H5Fflush(state_->file.get(), H5F_SCOPE_LOCAL) < 0) Fail("{}: cannot flush", state_->path);
+}
+
+void DatasetWriter::WriteFeatures(int index, const PatchFeatures& features) {
+  if (!state_) throw std::logic_error("DatasetWriter::WriteFeatures on a closed writer");
+  std::string where;
+  int64_t steps = 0;
+  const Handle group =
+      OpenDemoForUpdate(state_->path, state_->data.get(), state_->names, index, &where, &steps);
+  hdf5::ValidateFeatures(features, steps, where);
+  const Handle obs =
+      Exists(group.get(), "obs", where)
+          ? Own(H5Gopen2(group.get(), "obs", H5P_DEFAULT), where + "/obs: cannot open")
+          : Own(H5Gcreate2(group.get(), "obs", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                where + "/obs: cannot create");
+  hdf5::WriteFeatures(obs.get(), features, where);
+  if (H5Fflush(state_->file.get(), H5F_SCOPE_LOCAL) < 0) Fail("{}: cannot flush", state_->path);
 }
 
 int DatasetWriter::size() const { return state_ ? state_->size : 0; }
@@ -257,7 +283,9 @@ std::map<std::string, std::string> DatasetReader::attributes() const {
   return state_ ? state_->attributes : std::map<std::string, std::string>{};
 }
 
-Demo DatasetReader::Read(int index) const {
+Demo DatasetReader::Read(int index) const { return Read(index, ReadParts{}); }
+
+Demo DatasetReader::Read(int index, const ReadParts& parts) const {
   if (!state_) throw std::logic_error("DatasetReader::Read on a moved-from reader");
   if (index < 0 || index >= size()) {
     throw std::out_of_range(fmt::format("{}: demo index {} out of range, the file has {} demos",
@@ -292,6 +320,8 @@ Demo DatasetReader::Read(int index) const {
   const auto proprio =
       ReadArray(obs.get(), "proprio", 2, *steps, H5T_NATIVE_FLOAT, false, at, &d.proprio);
   if (!proprio.empty()) d.proprio_dim = static_cast<int>(proprio[1]);
+  if (parts.features) d.features = hdf5::ReadFeatures(obs.get(), *steps, where);
+  if (!parts.frames) return d;
   const std::string rgb = d.camera + "_rgb";
   const auto frames = ReadArray(obs.get(), rgb, 4, *steps, H5T_NATIVE_UINT8, false, at, &d.frames);
   if (!frames.empty()) {

@@ -6,6 +6,7 @@
 //   data/demo_<n>/actions            T x A float32
 //   data/demo_<n>/obs/proprio        T x P float32 (only when P > 0)
 //   data/demo_<n>/obs/<camera>_rgb   T x H x W x 3 uint8, one gzip'd chunk per frame (H*W > 0)
+//   data/demo_<n>/obs/features       T x P x D float16 patch features (after `anyact features`)
 //   data/demo_<n>/latent/tokens      T x N int32 latent action codes   (after `anyact label`)
 //   data/demo_<n>/latent/history     T x N int32, -1 where there is no history
 //                                    attrs: num_codes, k, model
@@ -17,6 +18,8 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "learning/datasets/patch_features.h"
 
 namespace anyact::learning {
 
@@ -48,6 +51,7 @@ struct Demo {
   std::vector<float> actions;                     // T x action_dim
   std::map<std::string, std::string> attributes;  // extra metadata (episode id, house, ...)
   LatentLabels latent;                            // written when latent.num_tokens > 0
+  PatchFeatures features;  // read with ReadParts::features; written by WriteFeatures only
 };
 
 class DatasetWriter {
@@ -72,6 +76,9 @@ class DatasetWriter {
   // Replaces the latent labels of the index-th demo (numeric order, as DatasetReader::Read);
   // throws std::invalid_argument for labels that do not fit the demo's steps or code range.
   void WriteLatent(int index, const LatentLabels& labels);
+  // Replaces the feature cache of the index-th demo; throws std::invalid_argument when it does
+  // not hold T x P x D values.
+  void WriteFeatures(int index, const PatchFeatures& features);
   int size() const;  // demos in the file
   void Close();      // also done by the destructor; flushes. Write after Close throws logic_error.
 
@@ -96,6 +103,12 @@ class DatasetReader {
   // Demos in numeric order (demo_2 before demo_10). Throws std::out_of_range for a bad index and
   // core::RuntimeError naming the demo and the dataset/attribute that is missing or malformed.
   Demo Read(int index) const;
+  // Training reads features instead of frames: decoding frames is most of a read's cost.
+  struct ReadParts {
+    bool frames = true;
+    bool features = false;  // Demo::features stays empty (P = 0) when the demo has none
+  };
+  Demo Read(int index, const ReadParts& parts) const;
   std::map<std::string, std::string> attributes() const;  // file-level
 
  private:

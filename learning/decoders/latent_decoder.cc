@@ -41,6 +41,14 @@ LatentDecoderImpl::LatentDecoderImpl(const DecoderOptions& options) : options_(o
   head_ = register_module(
       "head", torch::nn::Sequential(torch::nn::Linear(o.embed_dim, o.hidden), torch::nn::GELU(),
                                     torch::nn::Linear(o.hidden, out)));
+  action_low_ = register_buffer("action_low", -torch::ones({o.action_dim}));
+  action_high_ = register_buffer("action_high", torch::ones({o.action_dim}));
+}
+
+void LatentDecoderImpl::SetActionRange(const torch::Tensor& low, const torch::Tensor& high) {
+  torch::NoGradGuard no_grad;
+  action_low_.copy_(low.to(torch::kFloat).view({options_.action_dim}));
+  action_high_.copy_(high.to(torch::kFloat).view({options_.action_dim}));
 }
 
 torch::Tensor LatentDecoderImpl::forward(const torch::Tensor& visual,

@@ -30,6 +30,11 @@ class LatentDecoderImpl : public torch::nn::Module {
   // discrete: logits B x chunk x classes.
   torch::Tensor forward(const torch::Tensor& visual, const torch::Tensor& actions);
   const DecoderOptions& options() const { return options_; }
+  // Continuous robots: the action values that -1 and +1 stand for, per dimension (training sets
+  // the 1st and 99th percentiles of its demos; a new decoder has -1 and +1).
+  void SetActionRange(const torch::Tensor& low, const torch::Tensor& high);
+  const torch::Tensor& action_low() const { return action_low_; }
+  const torch::Tensor& action_high() const { return action_high_; }
 
  private:
   DecoderOptions options_;
@@ -37,6 +42,7 @@ class LatentDecoderImpl : public torch::nn::Module {
   torch::nn::MultiheadAttention visual_pool_{nullptr}, action_attend_{nullptr};
   torch::nn::LayerNorm norm_{nullptr};
   torch::nn::Sequential head_{nullptr};
+  torch::Tensor action_low_, action_high_;  // action_dim each
 };
 TORCH_MODULE(LatentDecoder);
 

@@ -1,5 +1,7 @@
 #include "learning/decoders/torch_decoder.h"
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "learning/decoders/latent_decoder.h"
 #include "learning/policy/model_folder.h"
@@ -46,9 +48,13 @@ class TorchDecoder final : public sdk::Decoder {
     }
     const torch::Tensor c = y.contiguous();
     chunk.values.assign(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+    // [-1, 1] onto the range the decoder was trained on, then into the spec's limits.
+    const float* low = net_->action_low().data_ptr<float>();
+    const float* high = net_->action_high().data_ptr<float>();
     for (size_t i = 0; i < chunk.values.size(); ++i) {
-      const auto& dim = spec_.actions[i % spec_.actions.size()];
-      chunk.values[i] = float(dim.low + (chunk.values[i] + 1.0) * 0.5 * (dim.high - dim.low));
+      const size_t a = i % spec_.actions.size();
+      const double v = low[a] + (chunk.values[i] + 1.0) * 0.5 * (high[a] - low[a]);
+      chunk.values[i] = float(std::clamp(v, spec_.actions[a].low, spec_.actions[a].high));
     }
     return chunk;
   }

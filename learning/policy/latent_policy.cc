@@ -84,6 +84,12 @@ LatentPolicyImpl::LatentPolicyImpl(const PolicyOptions& options) : options_(opti
                   .masked_fill(allowed.logical_not(), -std::numeric_limits<float>::infinity()));
 }
 
+torch::Tensor LatentPolicyImpl::ActionInputs(const torch::Tensor& tokens) const {
+  const int64_t n = options_.num_tokens;
+  const torch::Tensor begin = torch::full({tokens.size(0), 1}, options_.num_codes, torch::kLong);
+  return torch::cat({begin, tokens.slice(1, 0, n - 1)}, 1);
+}
+
 torch::Tensor LatentPolicyImpl::Hidden(const torch::Tensor& features, const torch::Tensor& words,
                                        const torch::Tensor& history,
                                        const torch::Tensor& action_inputs) {
@@ -108,11 +114,8 @@ torch::Tensor LatentPolicyImpl::Hidden(const torch::Tensor& features, const torc
 
 torch::Tensor LatentPolicyImpl::Logits(const torch::Tensor& features, const torch::Tensor& words,
                                        const torch::Tensor& history, const torch::Tensor& targets) {
-  const int64_t n = options_.num_tokens;
-  const torch::Tensor begin = torch::full({targets.size(0), 1}, options_.num_codes, torch::kLong);
-  const torch::Tensor inputs = torch::cat({begin, targets.slice(1, 0, n - 1)}, 1);
-  const torch::Tensor h = Hidden(features, words, history, inputs);
-  return head_(h.slice(1, h.size(1) - n));
+  const torch::Tensor h = Hidden(features, words, history, ActionInputs(targets));
+  return head_(h.slice(1, h.size(1) - options_.num_tokens));
 }
 
 PolicyOutput LatentPolicyImpl::Generate(const torch::Tensor& features, const torch::Tensor& words,
@@ -141,6 +144,21 @@ PolicyOutput LatentPolicyImpl::Generate(const torch::Tensor& features, const tor
   }
   // The exported states are those of the final pass, which saw every chosen token.
   return {tokens, h.slice(1, h.size(1) - n), h.slice(1, 0, o.num_patches)};
+}
+
+PolicyOutput LatentPolicyImpl::Export(const torch::Tensor& features, const torch::Tensor& words,
+                                      const torch::Tensor& history, const torch::Tensor& tokens) {
+  const torch::Tensor h = Hidden(features, words, history, ActionInputs(tokens));
+  return {tokens, h.slice(1, h.size(1) - options_.num_tokens), h.slice(1, 0, options_.num_patches)};
+}
+
+void LatentPolicyImpl::PinTokensToZero() {
+  torch::NoGradGuard no_grad;
+  head_->weight.zero_();
+  head_->bias.zero_();
+  head_->bias[0] = 50.0;  // e^-50 at temperature 1: no other code is ever drawn
+  head_->weight.set_requires_grad(false);
+  head_->bias.set_requires_grad(false);
 }
 
 void SavePolicy(LatentPolicy& policy, const std::string& path) {

@@ -54,12 +54,22 @@ class LatentPolicyImpl : public torch::nn::Module {
   PolicyOutput Generate(const torch::Tensor& features, const torch::Tensor& words,
                         const torch::Tensor& history, const SampleParams& sample,
                         std::vector<torch::Generator>* generators = nullptr);
+  // The states Generate exports once it has chosen `tokens` (B x N), with gradient: how decoders
+  // train through the policy. Generate's embeddings equal Export(..., Generate(...).tokens).
+  PolicyOutput Export(const torch::Tensor& features, const torch::Tensor& words,
+                      const torch::Tensor& history, const torch::Tensor& tokens);
+  // Direct BC's trunk: the token head always answers code 0, at any temperature, so the exported
+  // states depend on the observation alone and training sees what serving sees.
+  void PinTokensToZero();
   const PolicyOptions& options() const { return options_; }
 
  private:
   // Hidden states B x (P + W + 2N) x d for the given action-position inputs (B x N).
   torch::Tensor Hidden(const torch::Tensor& features, const torch::Tensor& words,
                        const torch::Tensor& history, const torch::Tensor& action_inputs);
+
+  // Position j of the action sequence reads token j - 1 (the begin token at j = 0).
+  torch::Tensor ActionInputs(const torch::Tensor& tokens) const;
 
   PolicyOptions options_;
   torch::nn::Linear visual_proj_{nullptr};

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -22,6 +23,14 @@ inline std::string ReadFile(const std::string& path) {
   std::stringstream s;
   s << f.rdbuf();
   return s.str();
+}
+
+// Runs anyact with args, stdout and stderr into log; its exit code.
+inline int RunAnyact(const std::vector<std::string>& args, const std::string& log) {
+  std::string cmd = std::string(ANYACT_BIN);
+  for (const std::string& a : args) cmd += " '" + a + "'";
+  return core::Subprocess::Start({"/bin/sh", "-c", cmd + " >" + log + " 2>&1"})
+      .Wait(std::chrono::seconds(600));
 }
 
 // `anyact models init --seed 3` into a folder named after `prefix` and this process (ctest runs

@@ -1,0 +1,269 @@
+// anyact train decoder | train bc: learning a robot's action chunks from demos.
+// - `train decoder --models DIR --embodiment E`: the embodiment's action decoder (UniVLA III-C)
+//   on the frozen policy's exported states, computed once per step of the demos.
+// - `train bc --embodiment E --backbone FILE --out DIR`: direct behaviour cloning with the same
+//   backbone, instruction encoder, transformer and head, trained end to end on the actions with no
+//   latent tokens (the policy's token head is pinned to code 0, so it serves like any models
+//   folder). Continuous actions: L1 on actions scaled to [-1, 1] by their 1st/99th percentiles
+//   (kept in the decoder); discrete ones: cross-entropy per step.
+
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "embodiments/sdk/embodiment_spec.h"
+#include "learning/datasets/patch_features.h"
+#include "learning/decoders/latent_decoder.h"
+#include "learning/lam/torch_threads.h"
+#include "learning/policy/latent_policy.h"
+#include "learning/policy/model_folder.h"
+#include "learning/policy/step_data.h"
+#include "tools/instruction_texts.h"
+#include "tools/train_loop.h"
+#include "tools/verbs.h"
+
+namespace anyact::tools {
+namespace {
+
+namespace fs = std::filesystem;
+namespace pol = learning::policy;
+namespace dec = learning::decoders;
+namespace sdk = embodiments::sdk;
+
+struct TrainActionsOptions {
+  LoopOptions loop;
+  bool bc = false;
+  std::string models, backbone, embodiment;
+  double fraction = 1.0;
+  int64_t hidden = 128;
+  int64_t dim = 64, layers = 2, heads = 4, ff_dim = 128;  // bc's transformer, the policy's sizes
+};
+
+// The chunk as the decoder's target: [-1, 1] by the stored range (continuous) or class ids.
+torch::Tensor Target(const torch::Tensor& chunk, const dec::LatentDecoder& d) {
+  if (d->options().discrete()) return chunk.squeeze(-1).to(torch::kLong);
+  const torch::Tensor lo = d->action_low(), span = (d->action_high() - lo).clamp_min(1e-6);
+  return (2 * (chunk - lo) / span - 1).clamp(-1, 1);
+}
+
+torch::Tensor ActionLoss(const torch::Tensor& y, const torch::Tensor& target, bool discrete,
+                         torch::Reduction::Reduction reduction = torch::Reduction::Mean) {
+  if (discrete) return torch::cross_entropy_loss(y.flatten(0, 1), target.flatten(), {}, reduction);
+  return torch::l1_loss(y, target, reduction);
+}
+
+// BC's history input: what the runner sends, nothing at a demo's first step, else code 0s.
+torch::Tensor PinnedHistory(const torch::Tensor& first, int64_t n) {
+  return torch::where(first.unsqueeze(1), torch::full({first.size(0), n}, pol::kNoHistory),
+                      torch::zeros({first.size(0), n}, torch::kLong));
+}
+
+int Run(const TrainActionsOptions& o) {
+  const std::string verb = o.bc ? "train bc" : "train decoder";
+  Validate(verb, o.loop);
+  const sdk::EmbodimentSpec spec = sdk::LoadEmbodimentSpec(o.embodiment);
+  if (spec.kind == sdk::EmbodimentKind::kVideoOnly)
+    throw core::ConfigError(verb, "--embodiment", o.embodiment, "records no actions to learn");
+  learning::lam::UseThreadsFor(learning::lam::ComputePhase::kTransformer, o.loop.threads);
+  torch::manual_seed(o.loop.seed);
+  const fs::path out(o.bc ? o.loop.out : o.models);
+  const fs::path dir = out / "training" / ((o.bc ? "bc_" : "decoder_") + spec.name);
+  pol::ModelManifest m;
+  if (o.bc) {
+    if (o.backbone.empty()) throw core::ConfigError(verb, "--backbone", "", "names backbone.pt");
+    if (fs::exists(out / "manifest.yaml") && !o.loop.resume && !o.loop.force)
+      throw core::ConfigError(verb, "--out", o.loop.out,
+                              "is a models folder already; give --resume or --force");
+  } else {
+    m = pol::ReadManifest(o.models);
+    if (!m.trained)
+      throw core::ConfigError(verb, "--models", o.models, "holds an untrained (seeded) policy");
+  }
+  const bool resuming = PrepareOut(verb, dir, o.loop.resume, o.loop.force);
+  m.dir = out.string();
+  if (o.bc) {
+    fs::copy_file(o.backbone, out / m.backbone, fs::copy_options::overwrite_existing);
+    learning::lam::WordTokenizer::Build(InstructionTexts()).Save(m.Path(m.words));
+  }
+  const auto words = learning::lam::WordTokenizer::Load(m.Path(m.words));
+  const std::string backbone_id = learning::BackboneId(m.Path(m.backbone));
+
+  const pol::StepData data = LoadSteps(o.loop.data,
+                                       {.backbone_id = backbone_id,
+                                        .embodiment = spec.name,
+                                        .labels = !o.bc,
+                                        .chunk_size = spec.chunk_size,
+                                        .fraction = o.fraction,
+                                        .seed = o.loop.seed},
+                                       words);
+  for (const auto& [name, s] : data.summary())
+    std::printf("%s: %s, %d demos (%d held out for validation), %lld steps\n", verb.c_str(),
+                name.c_str(), s.demos, s.val_demos, static_cast<long long>(s.steps));
+  if (data.action_dim() != (spec.discrete() ? 1 : spec.action_dim()))
+    throw core::ConfigError(verb, "--data", o.loop.data.front(),
+                            "actions of " + std::to_string(data.action_dim()) +
+                                " values, spec.yaml of " + spec.name + " says " +
+                                std::to_string(spec.action_dim()));
+
+  // The trunk: BC's own, trained here, or the frozen policy whose states are computed once.
+  pol::LatentPolicy trunk{nullptr};
+  if (o.bc) {
+    pol::PolicyOptions po;
+    po.dim = o.dim, po.layers = o.layers, po.heads = o.heads, po.ff_dim = o.ff_dim;
+    po.vocab_size = words.size(), po.num_patches = data.num_patches();
+    po.feature_dim = data.feature_dim();
+    trunk = resuming ? pol::LoadPolicy((dir / "trunk.pt").string()) : pol::LatentPolicy(po);
+    trunk->PinTokensToZero();
+  } else {
+    trunk = pol::LoadPolicy(m.Path(m.policy));
+  }
+  const int64_t n = trunk->options().num_tokens, p = trunk->options().num_patches;
+  torch::Tensor visual, action;  // frozen trunk: S x P x d and S x N x d, fp16 as on the wire
+  if (!o.bc) {
+    torch::NoGradGuard no_grad;
+    core::Progress progress("policy states", data.num_steps());
+    std::vector<torch::Tensor> vs, as;
+    for (int64_t i = 0; i < data.num_steps(); i += 256) {
+      std::vector<int64_t> ids;
+      for (int64_t j = i; j < std::min(data.num_steps(), i + 256); ++j) ids.push_back(j);
+      const pol::StepBatch b = data.Gather(ids);
+      const pol::PolicyOutput y =
+          trunk->Generate(b.features, b.words, b.history, {.temperature = 0});
+      vs.push_back(y.visual_embeddings.to(torch::kHalf));
+      as.push_back(y.action_embeddings.to(torch::kHalf));
+      progress.Update(ids.back() + 1);
+    }
+    visual = torch::cat(vs), action = torch::cat(as);
+  }
+
+  dec::DecoderOptions d;
+  d.embed_dim = trunk->options().dim, d.hidden = o.hidden, d.chunk_size = spec.chunk_size;
+  d.action_dim = spec.discrete() ? 1 : spec.action_dim();
+  d.num_classes = spec.discrete() ? int64_t(spec.discrete_actions.size()) : 0;
+  dec::LatentDecoder decoder =
+      resuming ? dec::LoadDecoder((dir / "checkpoint.pt").string()) : dec::LatentDecoder(d);
+  if (!resuming && !spec.discrete())
+    decoder->SetActionRange(data.ActionQuantile(0.01), data.ActionQuantile(0.99));
+  std::vector<torch::Tensor> params = decoder->parameters();
+  if (o.bc)
+    for (const auto& t : trunk->parameters())
+      if (t.requires_grad()) params.push_back(t);
+  TrainLoop loop(verb + " " + spec.name, dir, o.loop, params, resuming);
+
+  auto forward = [&](const std::vector<int64_t>& ids, const pol::StepBatch& b) {
+    if (!o.bc) {
+      const torch::Tensor t = torch::tensor(ids);
+      return decoder->forward(visual.index_select(0, t).to(torch::kFloat),
+                              action.index_select(0, t).to(torch::kFloat));
+    }
+    const int64_t rows = b.features.size(0);
+    const pol::PolicyOutput y = trunk->Export(b.features, b.words, PinnedHistory(b.first, n),
+                                              torch::zeros({rows, n}, torch::kLong));
+    return decoder->forward(y.visual_embeddings, y.action_embeddings);
+  };
+  const std::vector<int64_t> val = FirstSteps(data.val_steps());
+  LoopHooks hooks;
+  hooks.train_columns = {"loss"};
+  hooks.val_columns = {spec.discrete() ? "val_cross_entropy" : "val_l1",
+                       spec.discrete() ? "val_accuracy" : "val_l1_first_step"};
+  hooks.step = [&] {
+    const std::vector<int64_t> ids = data.SampleTrain(o.loop.batch);
+    const pol::StepBatch b = data.Gather(ids);
+    const torch::Tensor loss =
+        ActionLoss(forward(ids, b), Target(b.chunk, decoder), spec.discrete());
+    loss.backward();
+    return std::vector<double>{loss.item<double>()};
+  };
+  hooks.validate = [&]() -> std::vector<double> {
+    if (val.empty()) return {0, 0};
+    torch::NoGradGuard no_grad;
+    double total = 0, second = 0, count = 0;
+    for (size_t i = 0; i < val.size(); i += 512) {
+      const std::vector<int64_t> ids(val.begin() + i, val.begin() + std::min(val.size(), i + 512));
+      const pol::StepBatch b = data.Gather(ids);
+      const torch::Tensor y = forward(ids, b), target = Target(b.chunk, decoder);
+      total += ActionLoss(y, target, spec.discrete(), torch::Reduction::Sum).item<double>();
+      second += spec.discrete()
+                    ? y.argmax(-1).eq(target).to(torch::kFloat).sum().item<double>()
+                    : torch::l1_loss(y.select(1, 0), target.select(1, 0), torch::Reduction::Sum)
+                              .item<double>() *
+                          double(d.chunk_size);
+      count += double(target.numel());
+    }
+    return {total / count, second / count};
+  };
+  hooks.save = [&](const fs::path& path) {
+    dec::SaveDecoder(decoder, path.string());
+    if (o.bc) pol::SavePolicy(trunk, (path.parent_path() / "trunk.pt").string());
+  };
+  hooks.train_mode = [&] { decoder->train(), trunk->train(); };
+  hooks.eval_mode = [&] { decoder->eval(), trunk->eval(); };
+  const double wall = loop.Run(hooks);
+
+  fs::create_directories(out / "decoders");
+  m.decoders[spec.name] = "decoders/" + spec.name + ".pt";
+  dec::SaveDecoder(decoder, m.Path(m.decoders[spec.name]));
+  if (o.bc) {
+    pol::SavePolicy(trunk, m.Path(m.policy));
+    m.trained = true, m.seed = o.loop.seed;
+    m.version = "bc-" + spec.name + "-s" + std::to_string(o.loop.seed);
+    m.note = "direct behaviour cloning by `anyact train bc` (bc_" + spec.name +
+             ".yaml): its latent tokens are always 0 and carry nothing";
+  }
+  pol::WriteManifest(m);
+  ModelRecord r = MakeRecord(o.bc ? "bc" : "decoder", o.loop, loop.step(), wall);
+  r.settings.emplace_back("embodiment", spec.name);
+  r.settings.emplace_back("fraction", std::to_string(o.fraction));
+  r.settings.emplace_back("demos", std::to_string(data.summary().at(spec.name).demos));
+  r.settings.emplace_back("chunk_size", std::to_string(spec.chunk_size));
+  r.settings.emplace_back("backbone_id", backbone_id);
+  AddMetrics(hooks.val_columns, loop.last_val(), &r);
+  const fs::path record =
+      o.bc ? out / ("bc_" + spec.name + ".yaml") : out / "decoders" / (spec.name + ".yaml");
+  WriteModelRecord(record, r);
+  std::printf("\n| embodiment | steps | wall s | %s | %s |\n|---|---|---|---|---|\n",
+              hooks.val_columns[0].c_str(), hooks.val_columns[1].c_str());
+  std::printf("| %s | %lld | %.0f | %.4f | %.4f |\n", spec.name.c_str(),
+              static_cast<long long>(loop.step()), wall, loop.last_val()[0], loop.last_val()[1]);
+  std::printf("wrote %s and %s; curves in %s\n", m.Path(m.decoders[spec.name]).c_str(),
+              record.c_str(), (dir / "losses.png").c_str());
+  (void)p;
+  return 0;
+}
+
+void AddCommon(CLI::App* sub, TrainActionsOptions* o) {
+  AddLoopOptions(sub, &o->loop);
+  sub->add_option("--embodiment", o->embodiment, "the robot whose actions are learned")->required();
+  sub->add_option("--fraction", o->fraction, "share of its demos to learn from (data efficiency)")
+      ->capture_default_str();
+  sub->add_option("--hidden", o->hidden, "the head's hidden width")->capture_default_str();
+}
+
+}  // namespace
+
+void RegisterTrainActions(CLI::App* train) {
+  auto o = std::make_shared<TrainActionsOptions>();
+  auto* sub =
+      train->add_subcommand("decoder", "Train a robot's action decoder on the frozen policy");
+  AddCommon(sub, o.get());
+  sub->add_option("--models", o->models, "the models folder of `train policy`; written in place")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  SetAction(sub, [o] { return Run(*o); });
+
+  auto b = std::make_shared<TrainActionsOptions>();
+  b->bc = true;
+  auto* bc = train->add_subcommand("bc", "Train direct behaviour cloning (no latent actions)");
+  AddCommon(bc, b.get());
+  bc->add_option("--out", b->loop.out, "the models folder to write")->required();
+  bc->add_option("--backbone", b->backbone, "the frozen backbone (a LAM's or models' backbone.pt)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  bc->add_option("--dim", b->dim, "transformer width")->capture_default_str();
+  bc->add_option("--layers", b->layers, "transformer layers")->capture_default_str();
+  SetAction(bc, [b] { return Run(*b); });
+}
+
+}  // namespace anyact::tools
