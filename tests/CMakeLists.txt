@@ -162,3 +162,8 @@ anyact_test(tools_clock_test
   LABELS integration TIMEOUT 900)
 target_compile_definitions(tools_clock_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
 add_dependencies(tools_clock_test anyact)
+
+add_executable(policy_bench bench/policy_bench.cc)
+target_link_libraries(policy_bench PRIVATE anyact_policy anyact_decoders benchmark::benchmark)
+set_target_properties(policy_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+anyact_warnings(policy_bench)
