@@ -86,6 +86,7 @@ class OfflineEpisodes {
       latent.num_visual = host_->num_visual();
       latent.action_embeddings = reply.action_embeddings;
       latent.visual_embeddings = reply.visual_embeddings;
+      latent.proprio = obs.proprio;
       ensembler.Add(step, decoder_->Decode(latent));
       history = reply.tokens;
       const std::optional<std::vector<float>> action = ensembler.ActionAt(step);

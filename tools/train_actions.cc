@@ -37,6 +37,8 @@ struct TrainActionsOptions {
   bool bc = false;
   std::string models, backbone, embodiment;
   double fraction = 1.0;
+  bool proprio = true;  // the head reads the robot's proprioception when its demos have it
+  bool spatial = true;  // and a linear read-out of all visual embeddings
   int64_t hidden = 128;
   int64_t dim = 64, layers = 2, heads = 4, ff_dim = 128;  // bc's transformer, the policy's sizes
 };
@@ -142,10 +144,16 @@ int Run(const TrainActionsOptions& o) {
   d.embed_dim = trunk->options().dim, d.hidden = o.hidden, d.chunk_size = spec.chunk_size;
   d.action_dim = spec.discrete() ? 1 : spec.action_dim();
   d.num_classes = spec.discrete() ? int64_t(spec.discrete_actions.size()) : 0;
+  d.proprio_dim = o.proprio ? data.proprio_dim() : 0;
+  d.num_visual = o.spatial ? p : 0;
   dec::LatentDecoder decoder =
       resuming ? dec::LoadDecoder((dir / "checkpoint.pt").string()) : dec::LatentDecoder(d);
   if (!resuming && !spec.discrete())
     decoder->SetActionRange(data.ActionQuantile(0.01), data.ActionQuantile(0.99));
+  if (!resuming && d.proprio_dim > 0) {
+    const auto [mean, std] = data.ProprioMoments();
+    decoder->SetProprioStats(mean, std);
+  }
   std::vector<torch::Tensor> params = decoder->parameters();
   if (o.bc)
     for (const auto& t : trunk->parameters())
@@ -156,12 +164,12 @@ int Run(const TrainActionsOptions& o) {
     if (!o.bc) {
       const torch::Tensor t = torch::tensor(ids);
       return decoder->forward(visual.index_select(0, t).to(torch::kFloat),
-                              action.index_select(0, t).to(torch::kFloat));
+                              action.index_select(0, t).to(torch::kFloat), b.proprio);
     }
     const int64_t rows = b.features.size(0);
     const pol::PolicyOutput y = trunk->Export(b.features, b.words, PinnedHistory(b.first, n),
                                               torch::zeros({rows, n}, torch::kLong));
-    return decoder->forward(y.visual_embeddings, y.action_embeddings);
+    return decoder->forward(y.visual_embeddings, y.action_embeddings, b.proprio);
   };
   const std::vector<int64_t> val = FirstSteps(data.val_steps());
   LoopHooks hooks;
@@ -218,6 +226,8 @@ int Run(const TrainActionsOptions& o) {
   r.settings.emplace_back("fraction", std::to_string(o.fraction));
   r.settings.emplace_back("demos", std::to_string(data.summary().at(spec.name).demos));
   r.settings.emplace_back("chunk_size", std::to_string(spec.chunk_size));
+  r.settings.emplace_back("proprio_dim", std::to_string(d.proprio_dim));
+  r.settings.emplace_back("spatial_readout", d.num_visual > 0 ? "yes" : "no");
   r.settings.emplace_back("backbone_id", backbone_id);
   AddMetrics(hooks.val_columns, loop.last_val(), &r);
   const fs::path record =
@@ -229,7 +239,6 @@ int Run(const TrainActionsOptions& o) {
               static_cast<long long>(loop.step()), wall, loop.last_val()[0], loop.last_val()[1]);
   std::printf("wrote %s and %s; curves in %s\n", m.Path(m.decoders[spec.name]).c_str(),
               record.c_str(), (dir / "losses.png").c_str());
-  (void)p;
   return 0;
 }
 
@@ -239,6 +248,10 @@ void AddCommon(CLI::App* sub, TrainActionsOptions* o) {
   sub->add_option("--fraction", o->fraction, "share of its demos to learn from (data efficiency)")
       ->capture_default_str();
   sub->add_option("--hidden", o->hidden, "the head's hidden width")->capture_default_str();
+  sub->add_flag("!--no-spatial", o->spatial,
+                "attention pooling only, no linear read-out of all visual embeddings");
+  sub->add_flag("!--no-proprio", o->proprio,
+                "the head ignores the robot's proprioception (default: reads it when recorded)");
 }
 
 }  // namespace

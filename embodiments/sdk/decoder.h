@@ -20,6 +20,9 @@ struct LatentReply {
   int num_visual = 0;                        // P
   std::span<const float> action_embeddings;  // kNumLatentTokens x d
   std::span<const float> visual_embeddings;  // P x d
+  // The robot's proprioception when it made the request (its spec's proprio_dim values; empty
+  // for robots without): the client's own state, never sent to the server.
+  std::span<const float> proprio;
 };
 
 // chunk_size x action_dim actions, row-major; row 0 is for the step the request was made at.

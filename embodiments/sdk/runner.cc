@@ -79,6 +79,7 @@ struct Runner::State {
   DeadlineWatchdog watchdog;
   uint64_t next_request_id;
   int64_t sent_ns = 0;
+  std::vector<float> sent_proprio;  // the outstanding request's proprioception, for its decoder
   bool holding_logged = false;
   State(const EmbodimentSpec& s, sim::Environment* e, Decoder* d, const RunnerOptions& o)
       : spec(s),
@@ -96,6 +97,7 @@ struct Runner::State {
     o.request_id = ++next_request_id;
     o.stamp_ns = core::WallNs();
     sent_ns = core::SteadyNs();
+    sent_proprio = obs.proprio;
     matcher.Sent({o.embodiment_id, o.episode_id, o.step, o.request_id});
     watchdog.RequestSent(sent_ns);
     if (core::Status s = requests->Write(o); !s.ok()) core::LogWarn("{}", s.message());
@@ -131,6 +133,7 @@ struct Runner::State {
     r.num_visual = a.num_visual;
     r.action_embeddings = a.action_embeddings;
     r.visual_embeddings = a.visual_embeddings;
+    r.proprio = sent_proprio;
     ActionChunk chunk = decoder->Decode(r);
     StepTiming t;
     t.round_trip = (received - sent_ns) / 1e3;

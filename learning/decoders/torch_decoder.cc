@@ -37,7 +37,16 @@ class TorchDecoder final : public sdk::Decoder {
     const torch::Tensor actions =
         torch::from_blob(const_cast<float*>(reply.action_embeddings.data()),
                          {1, sdk::kNumLatentTokens, o.embed_dim}, torch::kFloat);
-    const torch::Tensor y = net_->forward(visual, actions)[0];
+    torch::Tensor proprio;
+    if (o.proprio_dim > 0) {
+      if (reply.proprio.size() != size_t(o.proprio_dim))
+        throw core::ConfigError("decoder " + spec_.name, "proprio",
+                                std::to_string(reply.proprio.size()) + " values",
+                                "the decoder reads " + std::to_string(o.proprio_dim));
+      proprio = torch::from_blob(const_cast<float*>(reply.proprio.data()), {1, o.proprio_dim},
+                                 torch::kFloat);
+    }
+    const torch::Tensor y = net_->forward(visual, actions, proprio)[0];
     sdk::ActionChunk chunk;
     chunk.chunk_size = int(o.chunk_size);
     chunk.action_dim = spec_.action_dim();
@@ -81,6 +90,7 @@ std::unique_ptr<sdk::Decoder> LoadTorchDecoder(const std::string& models_dir,
     Expect(o.action_dim, spec.action_dim(), file, "action_dim");
     Expect(o.num_classes, 0, file, "num_classes");
   }
+  if (o.proprio_dim > 0) Expect(o.proprio_dim, spec.proprio_dim, file, "proprio_dim");
   return std::make_unique<TorchDecoder>(std::move(net), spec, m.version + "/" + spec.name);
 }
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.h"
 #include "learning/decoders/latent_decoder.h"
 
 namespace anyact::learning::decoders {
@@ -24,6 +25,26 @@ TEST(LatentDecoderTest, TheActionRangeTravelsInTheFile) {
   const torch::Tensor y = back->forward(torch::randn({1, 4, 8}), torch::randn({1, 4, 8}));
   EXPECT_EQ(y.sizes(), (std::vector<int64_t>{1, 3, 2}));
   EXPECT_LE(y.abs().max().item<float>(), 1.0f);
+}
+
+TEST(LatentDecoderTest, AProprioDecoderReadsTheStateAndKeepsItsStatistics) {
+  DecoderOptions o;
+  o.embed_dim = 8, o.heads = 2, o.hidden = 8, o.chunk_size = 2, o.action_dim = 1;
+  o.proprio_dim = 3;
+  torch::manual_seed(5);
+  LatentDecoder d(o);
+  d->SetProprioStats(torch::tensor({1.f, 2.f, 3.f}), torch::tensor({0.5f, 0.5f, 0.5f}));
+  const std::string path = ::testing::TempDir() + "anyact_decoder_proprio.pt";
+  SaveDecoder(d, path);
+  LatentDecoder back = LoadDecoder(path);
+  EXPECT_EQ(back->options().proprio_dim, 3);
+  const torch::Tensor v = torch::randn({1, 4, 8}), a = torch::randn({1, 4, 8});
+  const torch::Tensor y1 = back->forward(v, a, torch::tensor({{1.f, 2.f, 3.f}}));
+  const torch::Tensor y2 = back->forward(v, a, torch::tensor({{0.f, 2.f, 3.f}}));
+  EXPECT_TRUE(torch::allclose(y1, d->forward(v, a, torch::tensor({{1.f, 2.f, 3.f}}))));
+  EXPECT_FALSE(torch::allclose(y1, y2)) << "the state changes the chunk";
+  EXPECT_THROW(back->forward(v, a), core::ConfigError);
+  EXPECT_THROW(back->forward(v, a, torch::zeros({1, 2})), core::ConfigError);
 }
 
 }  // namespace
