@@ -20,6 +20,7 @@
 #include "learning/lam/torch_threads.h"
 #include "learning/policy/model_folder.h"
 #include "tools/dds_options.h"
+#include "tools/episode_videos.h"
 #include "tools/eval_episodes.h"
 #include "tools/stop_signals.h"
 #include "tools/verbs.h"
@@ -41,38 +42,6 @@ struct ClientOptions {
   std::string video;
   std::string record;  // --record FILE.h5
   bool force = false;  // --force: replace an existing --record file
-};
-
-// --video DIR: every episode as DIR/<robot>_<suite>_task<T>_trial<N>.mp4, the robot's own camera.
-class EpisodeVideos {
- public:
-  EpisodeVideos(std::string dir, std::string prefix, double fps)
-      : dir_(std::move(dir)), prefix_(std::move(prefix)), fps_(fps) {
-    if (!dir_.empty()) std::filesystem::create_directories(dir_);
-  }
-  void Frame(const sdk::EpisodeReport& r, const sdk::StepRecord& step) {
-    if (dir_.empty()) return;
-    const sim::EnvObservation& obs = *step.observation;
-    if (r.episode_id != episode_ || !writer_.isOpened()) {
-      episode_ = r.episode_id;
-      const std::string path = dir_ + "/" + prefix_ + "_task" + std::to_string(r.spec.task) +
-                               "_trial" + std::to_string(r.spec.trial) + ".mp4";
-      if (!writer_.open(path, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps_,
-                        cv::Size(obs.width * 2, obs.height * 2)))
-        throw core::RuntimeError("cannot open video " + path);
-    }
-    const cv::Mat rgb(obs.height, obs.width, CV_8UC3, const_cast<uint8_t*>(obs.rgb.data()));
-    cv::Mat bgr, big;
-    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-    cv::resize(bgr, big, cv::Size(), 2, 2, cv::INTER_NEAREST);
-    writer_.write(big);
-  }
-
- private:
-  std::string dir_, prefix_;
-  double fps_;
-  uint64_t episode_ = 0;
-  cv::VideoWriter writer_;
 };
 
 void PrintLatency(const std::vector<sdk::EpisodeReport>& reports) {
@@ -179,7 +148,7 @@ int RunClient(const ClientOptions& o) {
   const std::vector<sdk::EpisodeReport> done = runner.Run(
       episodes, g_stop,
       [&](const auto& r, const auto& step) {
-        videos.Frame(r, step);
+        videos.Frame(r.episode_id, r.spec.task, r.spec.trial, *step.observation);
         if (recorder) recorder->Step(r, step);
       },
       [&](const auto& r) {

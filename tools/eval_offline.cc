@@ -18,6 +18,7 @@
 #include "embodiments/sdk/runner.h"
 #include "learning/decoders/torch_decoder.h"
 #include "policy_server/model_host.h"
+#include "tools/episode_videos.h"
 #include "tools/eval_episodes.h"
 #include "tools/verbs.h"
 #include "transport/fp16.h"
@@ -35,7 +36,8 @@ constexpr int kThreads = 1;
 struct EvalOfflineOptions {
   EvalSetOptions set;
   std::string embodiment;
-  int workers = 1;  // threads, each with its own simulator, model host and decoder
+  int workers = 1;     // threads, each with its own simulator, model host and decoder
+  std::string render;  // a video per episode into this folder
   bool per_task = false;
 };
 
@@ -65,7 +67,8 @@ class OfflineEpisodes {
 
   // One episode as the runner plays it in lock-step (--clock sim): observe, request, decode,
   // ensemble, apply; the next request carries this step's tokens as history.
-  EpisodeRow Run(const sim::EpisodeSpec& episode) {
+  EpisodeRow Run(const sim::EpisodeSpec& episode, const std::string& render) {
+    EpisodeVideos video(render, spec_.name + "_" + suite_, spec_.control_rate_hz);
     const uint64_t id = sdk::EpisodeId(suite_, 0, episode);
     env_->Reset(episode);
     decoder_->Reset();
@@ -75,6 +78,7 @@ class OfflineEpisodes {
     sim::EnvObservation obs;
     for (uint32_t step = 0; !env_->Done(); ++step) {
       env_->Observe(&obs);
+      video.Frame(id, episode.task, episode.trial, obs);
       const msg::Observation request = sdk::MakeRequest(spec_.id, id, step, obs, history);
       policy_server::HostReply reply = std::move(host_->Run({&request}).front());
       if (!reply.ok) throw core::RuntimeError("the model host rejected a request: " + reply.error);
@@ -147,7 +151,7 @@ int RunOffline(const EvalOfflineOptions& o) {
     auto work = [&](OfflineEpisodes* runner) {
       for (size_t i; (i = next++) < episodes.size();) {
         try {
-          rows[i] = runner->Run(episodes[i]);
+          rows[i] = runner->Run(episodes[i], o.render);
         } catch (...) {
           const std::lock_guard<std::mutex> lock(error_mutex);
           if (!error) error = std::current_exception();
@@ -187,6 +191,7 @@ void RegisterEvalOffline(CLI::App* eval) {
   sub->add_option("--workers", o->workers, "episodes run at once, one thread each")
       ->capture_default_str();
   sub->add_flag("--per-task", o->per_task, "also print the success rate of each task");
+  sub->add_option("--render", o->render, "write every episode's camera view as an mp4 into DIR");
   SetAction(sub, [o] { return RunOffline(*o); });
 }
 
