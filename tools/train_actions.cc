@@ -16,6 +16,7 @@
 #include "embodiments/sdk/embodiment_spec.h"
 #include "learning/datasets/patch_features.h"
 #include "learning/decoders/latent_decoder.h"
+#include "learning/decoders/proprio_features.h"
 #include "learning/lam/torch_threads.h"
 #include "learning/policy/latent_policy.h"
 #include "learning/policy/model_folder.h"
@@ -145,14 +146,15 @@ int Run(const TrainActionsOptions& o) {
   d.action_dim = spec.discrete() ? 1 : spec.action_dim();
   d.num_classes = spec.discrete() ? int64_t(spec.discrete_actions.size()) : 0;
   d.proprio_dim = o.proprio ? data.proprio_dim() : 0;
+  d.axis_angle_at = d.proprio_dim > 0 ? spec.proprio_axis_angle_at : -1;
   d.num_visual = o.spatial ? p : 0;
   dec::LatentDecoder decoder =
       resuming ? dec::LoadDecoder((dir / "checkpoint.pt").string()) : dec::LatentDecoder(d);
   if (!resuming && !spec.discrete())
     decoder->SetActionRange(data.ActionQuantile(0.01), data.ActionQuantile(0.99));
   if (!resuming && d.proprio_dim > 0) {
-    const auto [mean, std] = data.ProprioMoments();
-    decoder->SetProprioStats(mean, std);
+    const torch::Tensor p = dec::ProprioFeatures(data.TrainProprio(), d.axis_angle_at);
+    decoder->SetProprioStats(p.mean(0), p.std(0));
   }
   std::vector<torch::Tensor> params = decoder->parameters();
   if (o.bc)

@@ -20,3 +20,4 @@ camera:
   width: 128
   height: 128
 proprio_dim: 8
+proprio_axis_angle_at: 3      # the gripper axis-angle: decoders read it as a rotation matrix

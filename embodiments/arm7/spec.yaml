@@ -22,3 +22,4 @@ camera:
   width: 128
   height: 128
 proprio_dim: 8                # gripper position, axis-angle, two finger slides
+proprio_axis_angle_at: 3      # the gripper axis-angle: decoders read it as a rotation matrix

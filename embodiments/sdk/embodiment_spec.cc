@@ -244,10 +244,10 @@ EmbodimentSpec LoadEmbodimentSpecFile(const std::string& path) {
   } catch (const YAML::Exception& e) {
     r.Fail("(file)", "line " + std::to_string(e.mark.line + 1), e.msg);
   }
-  r.CheckMap(
-      root, "",
-      {"name", "kind", "pretraining", "actions_recorded", "joints", "action_space",
-       "control_rate_hz", "camera", "proprio_dim", "max_steps", "agent", "success_distance_m"});
+  r.CheckMap(root, "",
+             {"name", "kind", "pretraining", "actions_recorded", "joints", "action_space",
+              "control_rate_hz", "camera", "proprio_dim", "proprio_axis_angle_at", "max_steps",
+              "agent", "success_distance_m"});
   EmbodimentSpec s;
   s.name = r.Get<std::string>(root, "", "name");
   if (s.name.empty()) r.Fail("name", "", "must be non-empty");
@@ -259,6 +259,10 @@ EmbodimentSpec LoadEmbodimentSpecFile(const std::string& path) {
   s.control_rate_hz = r.Number(root, "", "control_rate_hz", false);
   ReadCamera(r, r.Child(root, "", "camera"), s.camera);
   s.proprio_dim = r.Integer(root, "", "proprio_dim", 0);
+  s.proprio_axis_angle_at = r.Integer(root, "", "proprio_axis_angle_at", -1, -1);
+  if (s.proprio_axis_angle_at >= 0 && s.proprio_axis_angle_at > s.proprio_dim - 3)
+    r.Fail("proprio_axis_angle_at", std::to_string(s.proprio_axis_angle_at),
+           "a triple must fit in proprio_dim " + std::to_string(s.proprio_dim));
   // Simulator facts, optional: the simulators' tests compare them with their constants.
   s.sim.joints = r.Integer(root, "", "joints", 0, 0);
   s.sim.max_steps = r.Integer(root, "", "max_steps", 0, 0);

@@ -51,6 +51,9 @@ struct EmbodimentSpec {
   double control_rate_hz = 0;
   CameraSpec camera;
   int proprio_dim = 0;
+  // Where an axis-angle triple starts in the proprioception (-1: none). Near a half turn it flips
+  // sign, so decoders read it as a rotation matrix instead.
+  int proprio_axis_angle_at = -1;
   bool pretraining = true;       // used to pretrain the generalist (false: held out)
   bool actions_recorded = true;  // false: its demos are videos without usable actions
   SimulatorSpec sim;

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "learning/decoders/proprio_features.h"
 
 namespace anyact::learning::decoders {
 namespace {
@@ -24,6 +25,8 @@ void DecoderOptions::Validate() const {
   Require(num_classes >= 0, "num_classes", num_classes, "must not be negative");
   Require(proprio_dim >= 0, "proprio_dim", proprio_dim, "must not be negative");
   Require(num_visual >= 0, "num_visual", num_visual, "must not be negative");
+  Require(axis_angle_at < 0 || axis_angle_at + 3 <= proprio_dim, "axis_angle_at", axis_angle_at,
+          "a triple must fit in proprio_dim");
   Require(num_classes == 0 || action_dim == 1, "action_dim", action_dim,
           "a discrete decoder predicts one action id per step");
 }
@@ -44,20 +47,23 @@ LatentDecoderImpl::LatentDecoderImpl(const DecoderOptions& options) : options_(o
         register_module("spatial", torch::nn::Linear(o.num_visual * o.embed_dim, o.embed_dim));
   const int64_t out = o.chunk_size * (o.discrete() ? o.num_classes : o.action_dim);
   head_ = register_module(
-      "head", torch::nn::Sequential(torch::nn::Linear(o.embed_dim + o.proprio_dim, o.hidden),
-                                    torch::nn::GELU(), torch::nn::Linear(o.hidden, out)));
+      "head", torch::nn::Sequential(
+                  torch::nn::Linear(o.embed_dim + ProprioFeatureDim(o.proprio_dim, o.axis_angle_at),
+                                    o.hidden),
+                  torch::nn::GELU(), torch::nn::Linear(o.hidden, out)));
   action_low_ = register_buffer("action_low", -torch::ones({o.action_dim}));
   action_high_ = register_buffer("action_high", torch::ones({o.action_dim}));
   if (o.proprio_dim > 0) {
-    proprio_mean_ = register_buffer("proprio_mean", torch::zeros({o.proprio_dim}));
-    proprio_std_ = register_buffer("proprio_std", torch::ones({o.proprio_dim}));
+    const int64_t n = ProprioFeatureDim(o.proprio_dim, o.axis_angle_at);
+    proprio_mean_ = register_buffer("proprio_mean", torch::zeros({n}));
+    proprio_std_ = register_buffer("proprio_std", torch::ones({n}));
   }
 }
 
 void LatentDecoderImpl::SetProprioStats(const torch::Tensor& mean, const torch::Tensor& std) {
   torch::NoGradGuard no_grad;
-  proprio_mean_.copy_(mean.to(torch::kFloat).view({options_.proprio_dim}));
-  proprio_std_.copy_(std.to(torch::kFloat).clamp_min(1e-4).view({options_.proprio_dim}));
+  proprio_mean_.copy_(mean.to(torch::kFloat).view({proprio_mean_.numel()}));
+  proprio_std_.copy_(std.to(torch::kFloat).clamp_min(1e-4).view({proprio_std_.numel()}));
 }
 
 void LatentDecoderImpl::SetActionRange(const torch::Tensor& low, const torch::Tensor& high) {
@@ -90,7 +96,8 @@ torch::Tensor LatentDecoderImpl::forward(const torch::Tensor& visual, const torc
           "decoder", "proprio_dim", std::to_string(o.proprio_dim),
           "the decoder reads proprioception of this size; the input has " +
               (proprio.defined() ? std::to_string(proprio.numel() / b) : "none"));
-    x = torch::cat({x, (proprio - proprio_mean_) / proprio_std_}, 1);
+    x = torch::cat({x, (ProprioFeatures(proprio, o.axis_angle_at) - proprio_mean_) / proprio_std_},
+                   1);
   }
   const torch::Tensor y = head_->forward<torch::Tensor>(x);
   if (o.discrete()) return y.view({b, o.chunk_size, o.num_classes});
@@ -115,8 +122,9 @@ LatentDecoder LoadDecoder(const std::string& path) {
     throw core::RuntimeError(path + ": cannot read a decoder: " + e.what_without_backtrace());
   }
   torch::Tensor packed;
-  // Six values before decoders read proprioception, seven before the spatial read-out, eight since.
-  if (!archive.try_read(kOptionsKey, packed) || packed.numel() < 6 || packed.numel() > 8)
+  // Older files have fewer values: 6 before proprioception, 7 before the spatial read-out, 8
+  // before the axis-angle position.
+  if (!archive.try_read(kOptionsKey, packed) || packed.numel() < 6 || packed.numel() > 9)
     throw core::RuntimeError(path + ": not a decoder saved by anyact");
   const auto v = packed.accessor<int64_t, 1>();
   DecoderOptions o;
@@ -124,6 +132,7 @@ LatentDecoder LoadDecoder(const std::string& path) {
   o.num_classes = v[5];
   o.proprio_dim = packed.numel() > 6 ? v[6] : 0;
   o.num_visual = packed.numel() > 7 ? v[7] : 0;
+  o.axis_angle_at = packed.numel() > 8 ? v[8] : -1;
   LatentDecoder decoder(o);
   decoder->load(archive);
   decoder->eval();

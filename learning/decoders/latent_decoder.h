@@ -17,9 +17,10 @@ struct DecoderOptions {
   int64_t heads = 4;
   int64_t hidden = 128;
   int64_t chunk_size = 12;
-  int64_t action_dim = 7;   // continuous: values per step; discrete: 1
-  int64_t num_classes = 0;  // discrete: classes per step; 0 for continuous actions
-  int64_t proprio_dim = 0;  // > 0: the head also reads the robot's proprioception (z-scored)
+  int64_t action_dim = 7;      // continuous: values per step; discrete: 1
+  int64_t num_classes = 0;     // discrete: classes per step; 0 for continuous actions
+  int64_t proprio_dim = 0;     // > 0: the head also reads the robot's proprioception (z-scored)
+  int64_t axis_angle_at = -1;  // the spec's proprio_axis_angle_at (proprio_features.h)
   // > 0: also a linear read-out of all P visual embeddings together (where things are, which a
   // single pooling query averages away at this scale); 0: attention pooling only.
   int64_t num_visual = 0;
@@ -40,7 +41,7 @@ class LatentDecoderImpl : public torch::nn::Module {
   void SetActionRange(const torch::Tensor& low, const torch::Tensor& high);
   const torch::Tensor& action_low() const { return action_low_; }
   const torch::Tensor& action_high() const { return action_high_; }
-  // The proprioception's mean and spread over the training demos (z-scoring in forward).
+  // The mean and spread of ProprioFeatures over the training demos (z-scoring in forward).
   void SetProprioStats(const torch::Tensor& mean, const torch::Tensor& std);
 
  private:

@@ -90,7 +90,10 @@ std::unique_ptr<sdk::Decoder> LoadTorchDecoder(const std::string& models_dir,
     Expect(o.action_dim, spec.action_dim(), file, "action_dim");
     Expect(o.num_classes, 0, file, "num_classes");
   }
-  if (o.proprio_dim > 0) Expect(o.proprio_dim, spec.proprio_dim, file, "proprio_dim");
+  if (o.proprio_dim > 0) {
+    Expect(o.proprio_dim, spec.proprio_dim, file, "proprio_dim");
+    Expect(o.axis_angle_at, spec.proprio_axis_angle_at, file, "axis_angle_at");
+  }
   return std::make_unique<TorchDecoder>(std::move(net), spec, m.version + "/" + spec.name);
 }
 

@@ -157,9 +157,8 @@ torch::Tensor StepData::ActionQuantile(double q) const {
   return std::get<0>(a.sort(0)).select(0, int64_t(std::lround(q * double(a.size(0) - 1))));
 }
 
-std::pair<torch::Tensor, torch::Tensor> StepData::ProprioMoments() const {
-  const torch::Tensor p = proprio_.index_select(0, torch::tensor(train_));
-  return {p.mean(0), p.std(0)};
+torch::Tensor StepData::TrainProprio() const {
+  return proprio_.index_select(0, torch::tensor(train_));
 }
 
 }  // namespace anyact::learning::policy

@@ -63,8 +63,8 @@ class StepData {
   int64_t proprio_dim() const { return proprio_.defined() ? proprio_.size(1) : 0; }
   // Per action dimension, the q-quantile of the training steps' actions.
   torch::Tensor ActionQuantile(double q) const;
-  // Mean and standard deviation of the training steps' proprioception, per value.
-  std::pair<torch::Tensor, torch::Tensor> ProprioMoments() const;
+  // The training steps' proprioception, S_train x proprio_dim.
+  torch::Tensor TrainProprio() const;
   const std::map<std::string, EmbodimentSummary>& summary() const { return summary_; }
   // The files' demo paths behind the steps (for manifests): "file#demo_index".
   const std::vector<std::string>& demo_names() const { return demo_names_; }

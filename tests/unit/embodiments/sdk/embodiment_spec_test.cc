@@ -70,6 +70,7 @@ TEST_F(EmbodimentSpecTest, ChunksAndProprioAsUniVla) {
     const EmbodimentSpec spec = LoadEmbodimentSpec(name);
     EXPECT_EQ(spec.chunk_size, chunk) << name;
     EXPECT_EQ(spec.proprio_dim, spec.discrete() ? 0 : 8) << name;
+    EXPECT_EQ(spec.proprio_axis_angle_at, spec.discrete() ? -1 : 3) << name;
     EXPECT_EQ(spec.camera.width, 128) << name;
     EXPECT_EQ(spec.camera.height, 128) << name;
   }
@@ -217,6 +218,10 @@ TEST_F(BadSpecTest, ErrorsNameFileKeyAndValue) {
       {"scale: 0.5}", "scale: 0.5, limit: 2}", "action_space.dimensions[3].limit=2: unknown"},
       {"  chunk_size: 6\n", "", "action_space.chunk_size='': missing"},
       {"proprio_dim: 8\n", "", "proprio_dim='': missing"},
+      {"proprio_dim: 8\n", "proprio_dim: 8\nproprio_axis_angle_at: 6\n",
+       "proprio_axis_angle_at=6: a triple must fit in proprio_dim 8"},
+      {"proprio_dim: 8\n", "proprio_dim: 8\nproprio_axis_angle_at: -2\n",
+       "proprio_axis_angle_at=-2: must be >= -1"},
       {"unit: rad, ", "", "action_space.dimensions[3].unit='': missing"},
       {"chunk_size: 6", "chunk_size: six", "action_space.chunk_size=six: must be an integer"},
       {"chunk_size: 6", "chunk_size: 0", "action_space.chunk_size=0: must be >= 1"},

@@ -5,6 +5,6 @@ anyact_test(policy_unit_test
   LABELS unit)
 
 anyact_test(decoders_unit_test
-  SOURCES ../decoders/latent_decoder_test.cc
+  SOURCES ../decoders/latent_decoder_test.cc ../decoders/proprio_features_test.cc
   LIBS anyact_decoders
   LABELS unit)
