@@ -110,7 +110,7 @@ void SaveDecoder(LatentDecoder& decoder, const std::string& path) {
   decoder->save(archive);
   archive.write(kOptionsKey, torch::tensor(std::vector<int64_t>{
                                  o.embed_dim, o.heads, o.hidden, o.chunk_size, o.action_dim,
-                                 o.num_classes, o.proprio_dim, o.num_visual}));
+                                 o.num_classes, o.proprio_dim, o.num_visual, o.axis_angle_at}));
   archive.save_to(path);
 }
 
