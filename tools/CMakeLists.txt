@@ -5,7 +5,7 @@ target_link_libraries(anyact PRIVATE anyact_transport anyact_planar_nav anyact_m
                       ${OpenCV_LIBS})
 anyact_warnings(anyact)
 # The LAM trainer links libtorch through anyact_lam; no other verb includes torch.
-target_sources(anyact PRIVATE train_lam.cc train_lam_options.cc label.cc features.cc lam_inspect.cc lam_probe.cc lam_curves.cc training_run.cc train_loop.cc train_policy.cc train_actions.cc
+target_sources(anyact PRIVATE train_lam.cc train_lam_options.cc label.cc features.cc lam_inspect.cc lam_probe.cc lam_curves.cc training_run.cc train_loop.cc trained_backbone.cc train_policy.cc train_actions.cc
   line_plot.cc)
 target_link_libraries(anyact PRIVATE anyact_lam)
 # The distributed system's verbs: the server, a robot client, models folders, launch files.

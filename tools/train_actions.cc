@@ -4,8 +4,9 @@
 // - `train bc --embodiment E --backbone FILE --out DIR`: direct behaviour cloning with the same
 //   backbone, instruction encoder, transformer and head, trained end to end on the actions with no
 //   latent tokens (the policy's token head is pinned to code 0, so it serves like any models
-//   folder). Continuous actions: L1 on actions scaled to [-1, 1] by their 1st/99th percentiles
-//   (kept in the decoder); discrete ones: cross-entropy per step.
+//   folder). With --train-backbone the backbone learns too, from frames with random shifts, and
+//   the folder ships the trained one. Continuous actions: L1 on actions scaled to [-1, 1] by their
+//   1st/99th percentiles (kept in the decoder); discrete ones: cross-entropy per step.
 
 #include <cstdio>
 #include <filesystem>
@@ -23,6 +24,7 @@
 #include "learning/policy/step_data.h"
 #include "tools/instruction_texts.h"
 #include "tools/train_loop.h"
+#include "tools/trained_backbone.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
@@ -38,8 +40,10 @@ struct TrainActionsOptions {
   bool bc = false;
   std::string models, backbone, embodiment;
   double fraction = 1.0;
-  bool proprio = true;  // the head reads the robot's proprioception when its demos have it
-  bool spatial = true;  // and a linear read-out of all visual embeddings
+  bool proprio = true;          // the head reads the robot's proprioception when its demos have it
+  bool spatial = true;          // and a linear read-out of all visual embeddings
+  bool train_backbone = false;  // bc: the backbone learns with the head, from frames
+  int64_t shift = 8;            // and frames are shifted by up to this many pixels in training
   int64_t hidden = 128;
   int64_t dim = 64, layers = 2, heads = 4, ff_dim = 128;  // bc's transformer, the policy's sizes
 };
@@ -91,7 +95,13 @@ int Run(const TrainActionsOptions& o) {
     learning::lam::WordTokenizer::Build(InstructionTexts()).Save(m.Path(m.words));
   }
   const auto words = learning::lam::WordTokenizer::Load(m.Path(m.words));
-  const std::string backbone_id = learning::BackboneId(m.Path(m.backbone));
+  std::string backbone_id = learning::BackboneId(m.Path(m.backbone));
+  // A trained backbone starts from --backbone (or its checkpoint) and reads frames.
+  TrainedBackbone backbone =
+      !o.train_backbone
+          ? TrainedBackbone()
+          : TrainedBackbone(resuming ? (dir / "backbone.pt").string() : m.Path(m.backbone), o.shift,
+                            verb);
 
   const pol::StepData data = LoadSteps(o.loop.data,
                                        {.backbone_id = backbone_id,
@@ -99,7 +109,8 @@ int Run(const TrainActionsOptions& o) {
                                         .labels = !o.bc,
                                         .chunk_size = spec.chunk_size,
                                         .fraction = o.fraction,
-                                        .seed = o.loop.seed},
+                                        .seed = o.loop.seed,
+                                        .frame_size = backbone.frame_size()},
                                        words);
   for (const auto& [name, s] : data.summary())
     std::printf("%s: %s, %d demos (%d held out for validation), %lld steps\n", verb.c_str(),
@@ -115,8 +126,9 @@ int Run(const TrainActionsOptions& o) {
   if (o.bc) {
     pol::PolicyOptions po;
     po.dim = o.dim, po.layers = o.layers, po.heads = o.heads, po.ff_dim = o.ff_dim;
-    po.vocab_size = words.size(), po.num_patches = data.num_patches();
-    po.feature_dim = data.feature_dim();
+    po.vocab_size = words.size();
+    po.num_patches = backbone.on() ? backbone.num_patches() : data.num_patches();
+    po.feature_dim = backbone.on() ? backbone.feature_dim() : data.feature_dim();
     trunk = resuming ? pol::LoadPolicy((dir / "trunk.pt").string()) : pol::LatentPolicy(po);
     trunk->PinTokensToZero();
   } else {
@@ -153,13 +165,14 @@ int Run(const TrainActionsOptions& o) {
   if (!resuming && !spec.discrete())
     decoder->SetActionRange(data.ActionQuantile(0.01), data.ActionQuantile(0.99));
   if (!resuming && d.proprio_dim > 0) {
-    const torch::Tensor p = dec::ProprioFeatures(data.TrainProprio(), d.axis_angle_at);
-    decoder->SetProprioStats(p.mean(0), p.std(0));
+    const torch::Tensor pf = dec::ProprioFeatures(data.TrainProprio(), d.axis_angle_at);
+    decoder->SetProprioStats(pf.mean(0), pf.std(0));
   }
   std::vector<torch::Tensor> params = decoder->parameters();
   if (o.bc)
     for (const auto& t : trunk->parameters())
       if (t.requires_grad()) params.push_back(t);
+  for (const auto& t : backbone.parameters()) params.push_back(t);
   TrainLoop loop(verb + " " + spec.name, dir, o.loop, params, resuming);
 
   auto forward = [&](const std::vector<int64_t>& ids, const pol::StepBatch& b) {
@@ -168,8 +181,9 @@ int Run(const TrainActionsOptions& o) {
       return decoder->forward(visual.index_select(0, t).to(torch::kFloat),
                               action.index_select(0, t).to(torch::kFloat), b.proprio);
     }
-    const int64_t rows = b.features.size(0);
-    const pol::PolicyOutput y = trunk->Export(b.features, b.words, PinnedHistory(b.first, n),
+    const torch::Tensor features = backbone.Features(b);
+    const int64_t rows = features.size(0);
+    const pol::PolicyOutput y = trunk->Export(features, b.words, PinnedHistory(b.first, n),
                                               torch::zeros({rows, n}, torch::kLong));
     return decoder->forward(y.visual_embeddings, y.action_embeddings, b.proprio);
   };
@@ -207,14 +221,19 @@ int Run(const TrainActionsOptions& o) {
   hooks.save = [&](const fs::path& path) {
     dec::SaveDecoder(decoder, path.string());
     if (o.bc) pol::SavePolicy(trunk, (path.parent_path() / "trunk.pt").string());
+    backbone.Save((path.parent_path() / "backbone.pt").string());
   };
-  hooks.train_mode = [&] { decoder->train(), trunk->train(); };
-  hooks.eval_mode = [&] { decoder->eval(), trunk->eval(); };
+  hooks.train_mode = [&] { decoder->train(), trunk->train(), backbone.Train(true); };
+  hooks.eval_mode = [&] { decoder->eval(), trunk->eval(), backbone.Train(false); };
   const double wall = loop.Run(hooks);
 
   fs::create_directories(out / "decoders");
   m.decoders[spec.name] = "decoders/" + spec.name + ".pt";
   dec::SaveDecoder(decoder, m.Path(m.decoders[spec.name]));
+  if (backbone.on()) {
+    backbone.Save(m.Path(m.backbone));
+    backbone_id = learning::BackboneId(m.Path(m.backbone));
+  }
   if (o.bc) {
     pol::SavePolicy(trunk, m.Path(m.policy));
     m.trained = true, m.seed = o.loop.seed;
@@ -230,6 +249,9 @@ int Run(const TrainActionsOptions& o) {
   r.settings.emplace_back("chunk_size", std::to_string(spec.chunk_size));
   r.settings.emplace_back("proprio_dim", std::to_string(d.proprio_dim));
   r.settings.emplace_back("spatial_readout", d.num_visual > 0 ? "yes" : "no");
+  r.settings.emplace_back("backbone", backbone.on()
+                                          ? "trained here, shift " + std::to_string(o.shift)
+                                          : std::string("frozen"));
   r.settings.emplace_back("backbone_id", backbone_id);
   AddMetrics(hooks.val_columns, loop.last_val(), &r);
   const fs::path record =
@@ -276,6 +298,10 @@ void RegisterTrainActions(CLI::App* train) {
   bc->add_option("--backbone", b->backbone, "the frozen backbone (a LAM's or models' backbone.pt)")
       ->required()
       ->check(CLI::ExistingFile);
+  bc->add_flag("--train-backbone", b->train_backbone,
+               "train the backbone with the head, from frames (the folder ships the trained one)");
+  bc->add_option("--shift", b->shift, "with --train-backbone: random shifts of up to this many px")
+      ->capture_default_str();
   bc->add_option("--dim", b->dim, "transformer width")->capture_default_str();
   bc->add_option("--layers", b->layers, "transformer layers")->capture_default_str();
   SetAction(bc, [b] { return Run(*b); });

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "learning/datasets/hdf5_dataset.h"
+#include "learning/lam/patch_backbone.h"
 #include "learning/policy/latent_policy.h"
 
 namespace anyact::learning::policy {
@@ -62,7 +63,8 @@ StepData StepData::Load(const std::vector<std::string>& files, const StepDataOpt
     return std::tie(a.first.file, a.first.index) < std::tie(b.first.file, b.first.index);
   });
 
-  std::vector<torch::Tensor> features, words_rows, demo_of, tokens, history, first, chunk, proprio;
+  std::vector<torch::Tensor> features, frames, words_rows, demo_of, tokens, history, first, chunk,
+      proprio;
   std::optional<DatasetReader> reader;
   size_t open_file = files.size();
   int64_t step = 0, done = 0;
@@ -70,22 +72,32 @@ StepData StepData::Load(const std::vector<std::string>& files, const StepDataOpt
     const auto& [pick, is_val] = chosen[c];
     if (pick.file != open_file)
       reader.emplace(DatasetReader::Open(files[pick.file])), open_file = pick.file;
-    const Demo d = reader->Read(pick.index, {.frames = false, .features = true});
+    const bool use_frames = o.frame_size > 0;
+    const Demo d = reader->Read(pick.index, {.frames = use_frames, .features = !use_frames});
     const std::string where = files[pick.file] + ": demo " + std::to_string(pick.index);
     const int64_t t = d.num_steps;
     if (t == 0) continue;
-    if (d.features.num_patches == 0)
+    if (use_frames) {
+      if (d.frames.empty())
+        throw core::ConfigError(where, "frames", "missing", "a trained backbone reads frames");
+      const torch::Tensor f =
+          lam::FramesToTensor(d.frames.data(), t, d.height, d.width, o.frame_size);
+      frames.push_back(f.mul(255).round().to(torch::kUInt8));
+    } else if (d.features.num_patches == 0) {
       throw core::ConfigError(where, "obs/features", "missing", "run `anyact features` first");
-    if (d.features.backbone != o.backbone_id)
+    } else if (d.features.backbone != o.backbone_id) {
       throw core::ConfigError(
           where, "obs/features backbone", d.features.backbone,
           "the models' backbone is " + o.backbone_id + "; run `anyact features --force` with it");
+    }
     if (o.labels && d.latent.num_tokens == 0)
       throw core::ConfigError(where, "latent", "missing", "run `anyact label` first");
-    const int64_t p = d.features.num_patches, dim = d.features.dim;
-    features.push_back(
-        torch::from_blob(const_cast<uint16_t*>(d.features.half.data()), {t, p, dim}, torch::kHalf)
-            .clone());
+    if (!use_frames) {
+      const int64_t p = d.features.num_patches, dim = d.features.dim;
+      features.push_back(
+          torch::from_blob(const_cast<uint16_t*>(d.features.half.data()), {t, p, dim}, torch::kHalf)
+              .clone());
+    }
     const int64_t demo = int64_t(words_rows.size());
     words_rows.push_back(torch::tensor(words.Encode(d.instruction, int(o.max_words))).unsqueeze(0));
     demo_of.push_back(torch::full({t}, demo, torch::kLong));
@@ -116,7 +128,8 @@ StepData StepData::Load(const std::vector<std::string>& files, const StepDataOpt
     if (progress) progress(++done, int64_t(chosen.size()));
   }
   try {
-    s.features_ = Cat(features), s.words_ = Cat(words_rows), s.demo_of_ = Cat(demo_of);
+    s.features_ = Cat(features), s.frames_ = Cat(frames), s.words_ = Cat(words_rows),
+    s.demo_of_ = Cat(demo_of);
     s.first_ = Cat(first), s.tokens_ = Cat(tokens), s.history_ = Cat(history);
     s.chunk_ = Cat(chunk);
     s.proprio_ = proprio.size() == words_rows.size() ? Cat(proprio) : torch::Tensor();
@@ -131,7 +144,8 @@ StepData StepData::Load(const std::vector<std::string>& files, const StepDataOpt
 StepBatch StepData::Gather(const std::vector<int64_t>& step_ids) const {
   const torch::Tensor ids = torch::tensor(step_ids);
   StepBatch b;
-  b.features = features_.index_select(0, ids).to(torch::kFloat);
+  if (features_.defined()) b.features = features_.index_select(0, ids).to(torch::kFloat);
+  if (frames_.defined()) b.frames = frames_.index_select(0, ids).to(torch::kFloat).div(255);
   b.words = words_.index_select(0, demo_of_.index_select(0, ids));
   b.first = first_.index_select(0, ids);
   if (tokens_.defined()) {

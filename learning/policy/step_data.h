@@ -26,10 +26,14 @@ struct StepDataOptions {
   double val_fraction = 0.05;  // share of those held out for validation (at least one demo)
   uint64_t seed = 1;
   int64_t max_words = 32;
+  // > 0: each step's frame instead of its cached features, resized to this square size (for a
+  // backbone trained with the head); the features are then not read.
+  int64_t frame_size = 0;
 };
 
 struct StepBatch {
-  torch::Tensor features;  // B x P x D float
+  torch::Tensor features;  // B x P x D float (undefined when frames are loaded)
+  torch::Tensor frames;    // B x 3 x S x S float in [0, 1] (only with frame_size > 0)
   torch::Tensor words;     // B x W int64
   torch::Tensor tokens;    // B x N int64 (when labelled)
   torch::Tensor history;   // B x N int64, policy::kNoHistory at a demo's first step
@@ -56,9 +60,9 @@ class StepData {
   std::vector<int64_t> SampleTrain(int64_t count) const;
   const std::vector<int64_t>& train_steps() const { return train_; }
   const std::vector<int64_t>& val_steps() const { return val_; }
-  int64_t num_steps() const { return features_.size(0); }
-  int64_t num_patches() const { return features_.size(1); }
-  int64_t feature_dim() const { return features_.size(2); }
+  int64_t num_steps() const { return demo_of_.size(0); }
+  int64_t num_patches() const { return features_.defined() ? features_.size(1) : 0; }
+  int64_t feature_dim() const { return features_.defined() ? features_.size(2) : 0; }
   int64_t action_dim() const { return chunk_.defined() ? chunk_.size(2) : 0; }
   int64_t proprio_dim() const { return proprio_.defined() ? proprio_.size(1) : 0; }
   // Per action dimension, the q-quantile of the training steps' actions.
@@ -71,6 +75,7 @@ class StepData {
 
  private:
   torch::Tensor features_;  // S x P x D half
+  torch::Tensor frames_;    // S x 3 x size x size uint8
   torch::Tensor words_;     // demos x W
   torch::Tensor demo_of_;   // S int64
   torch::Tensor tokens_, history_, first_, chunk_, proprio_;

@@ -160,6 +160,42 @@ TEST_F(TrainPolicyTest, DirectBcNeedsNoLabelsAndServesLikeAnyModelsFolder) {
       << ReadFile(last_log_);
 }
 
+// --train-backbone: the backbone learns from frames (no cache needed) and the folder ships it.
+TEST_F(TrainPolicyTest, ATrainedBackboneShipsInTheModelsFolder) {
+  const std::string lam_backbone = ReadFile(dir_ + "/s2/backbone.pt");
+  const std::string bc = dir_ + "/bc_trained";
+  ASSERT_EQ(Run(Loop({"train", "bc", "--embodiment", "arm7", "--backbone", dir_ + "/s2/backbone.pt",
+                      "--data", Unlabelled(), "--out", bc, "--train-backbone", "--shift", "4"},
+                     "4")),
+            0)
+      << ReadFile(last_log_);
+  EXPECT_NE(ReadFile(bc + "/backbone.pt"), lam_backbone);
+  EXPECT_NE(ReadFile(bc + "/bc_arm7.yaml").find("trained here, shift 4"), std::string::npos);
+  ASSERT_EQ(Run({"eval", "offline", "--models", bc, "--embodiment", "arm7", "--suite", "spatial",
+                 "--tasks", "0", "--max-steps", "14"}),
+            0)
+      << ReadFile(last_log_);
+
+  const std::string m = dir_ + "/policy_trained";
+  const std::vector<std::string> policy = {"train",         "policy", "--lam", dir_ + "/s2",
+                                           "--data",        Data(),   "--out", m,
+                                           "--train-backbone"};
+  ASSERT_EQ(Run(Loop(policy, "3")), 0) << ReadFile(last_log_);
+  const std::string after3 = ReadFile(m + "/backbone.pt");
+  EXPECT_NE(after3, lam_backbone);
+  std::vector<std::string> resume = policy;
+  resume.push_back("--resume");
+  ASSERT_EQ(Run(Loop(resume, "5")), 0) << ReadFile(last_log_);
+  EXPECT_NE(ReadFile(m + "/backbone.pt"), after3);  // it went on learning from its checkpoint
+  EXPECT_NE(ReadFile(m + "/policy.yaml").find("trained here"), std::string::npos);
+  // A shift that would crop the whole frame away is refused with the option named.
+  std::vector<std::string> wide = policy;
+  wide.back() = "--force";
+  wide.insert(wide.end(), {"--train-backbone", "--shift", "999"});
+  EXPECT_NE(Run(Loop(wide, "2")), 0);
+  EXPECT_NE(ReadFile(last_log_).find("--shift"), std::string::npos) << ReadFile(last_log_);
+}
+
 TEST_F(TrainPolicyTest, RefusesUnlabelledDataAndAnotherBackbonesFeatures) {
   EXPECT_NE(Run(Loop({"train", "policy", "--lam", dir_ + "/s2", "--data", Unlabelled(), "--out",
                       dir_ + "/unlabelled"},

@@ -1,6 +1,6 @@
 # The generalist policy and its training data, at tiny sizes.
 anyact_test(policy_unit_test
-  SOURCES latent_policy_test.cc step_data_test.cc
+  SOURCES latent_policy_test.cc random_shift_test.cc step_data_test.cc
   LIBS anyact_policy anyact_datasets
   LABELS unit)
 

@@ -112,5 +112,30 @@ TEST(StepDataTest, RefusesAnotherBackbonesCacheAndMissingLabels) {
             std::string::npos);
 }
 
+TEST(StepDataTest, FramesReplaceFeaturesForATrainedBackbone) {
+  const std::string path = ::testing::TempDir() + "anyact_steps_frames.h5";
+  std::filesystem::remove(path);
+  {
+    DatasetWriter w = DatasetWriter::Create(path);
+    Demo d = MakeDemo(0, 3, false);
+    d.height = d.width = 4;
+    for (int t = 0; t < 3; ++t) d.frames.insert(d.frames.end(), 48, uint8_t(100 * t));
+    w.Write(d);  // no features cached: frames alone must do
+  }
+  const StepData s =
+      StepData::Load({path}, {.labels = false, .chunk_size = 1, .frame_size = 2}, Words());
+  const StepBatch b = s.Gather({0, 2});
+  EXPECT_FALSE(b.features.defined());
+  ASSERT_EQ(b.frames.sizes(), (std::vector<int64_t>{2, 3, 2, 2}));
+  EXPECT_FLOAT_EQ(b.frames[0].max().item<float>(), 0.0f);
+  EXPECT_NEAR(b.frames[1].min().item<float>(), 200.0 / 255, 1e-6);
+  // Without frames, the frames path names what is missing.
+  const std::string none = File("no_frames.h5", 1, false);
+  EXPECT_NE(testing::MessageOf<core::ConfigError>([&] {
+              StepData::Load({none}, {.labels = false, .frame_size = 2}, Words());
+            }).find("frames"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace anyact::learning::policy
