@@ -50,11 +50,17 @@ int Run(const LabelOptions& o) {
   for (const std::string& file : o.data) {
     // Every demo is labelled before the file is opened for writing: a failure leaves it as it was.
     std::vector<LatentLabels> labels;
+    int cached = 0;
     {
       const DatasetReader reader = DatasetReader::Open(file);
       core::Progress progress("label " + file, reader.size());
       for (int i = 0; i < reader.size(); ++i) {
-        const Demo demo = reader.Read(i);
+        // Frames are decoded only when the demo has no cache of the LAM backbone's features.
+        Demo demo = reader.Read(i, {.frames = false, .features = true, .actions = false});
+        if (labeler.UsesCache(demo))
+          ++cached;
+        else
+          demo = reader.Read(i, {.frames = true, .features = false, .actions = false});
         labels.push_back(labeler.Label(demo, o.batch));
         stats[{file, demo.embodiment}].Add(labels.back());
         progress.Update(i + 1);
@@ -63,6 +69,8 @@ int Run(const LabelOptions& o) {
     DatasetWriter writer = DatasetWriter::Append(file);
     for (int i = 0; i < static_cast<int>(labels.size()); ++i) writer.WriteLatent(i, labels[i]);
     writer.Close();
+    core::LogInfo("{}: {} of {} demos labelled from the feature cache, the rest from frames", file,
+                  cached, labels.size());
   }
   std::printf("\n| file | embodiment | demos | steps | codes used | perplexity |\n");
   std::printf("|---|---|---|---|---|---|\n");

@@ -310,9 +310,11 @@ Demo DatasetReader::Read(int index, const ReadParts& parts) const {
   d.success = ReadNumber<uint8_t>(g, "success", H5T_NATIVE_UINT8, where).value_or(0) != 0;
   d.attributes = ReadStringAttrs(g, kDemoReserved, where);
 
-  const auto actions =
-      ReadArray(g, "actions", 2, *steps, H5T_NATIVE_FLOAT, true, where, &d.actions);
-  d.action_dim = static_cast<int>(actions[1]);
+  if (parts.actions) {
+    const auto actions =
+        ReadArray(g, "actions", 2, *steps, H5T_NATIVE_FLOAT, true, where, &d.actions);
+    d.action_dim = static_cast<int>(actions[1]);
+  }
   d.latent = ReadLatent(g, *steps, where);
   if (!Exists(g, "obs", where)) return d;  // foreign action-only files may have no obs at all
   const Handle obs = Own(H5Gopen2(g, "obs", H5P_DEFAULT), where + ": cannot open group 'obs'");

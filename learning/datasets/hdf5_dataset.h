@@ -107,6 +107,7 @@ class DatasetReader {
   struct ReadParts {
     bool frames = true;
     bool features = false;  // Demo::features stays empty (P = 0) when the demo has none
+    bool actions = true;    // false: Demo::actions stays empty (labelling never reads them)
   };
   Demo Read(int index, const ReadParts& parts) const;
   std::map<std::string, std::string> attributes() const;  // file-level

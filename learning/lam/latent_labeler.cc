@@ -2,16 +2,29 @@
 
 #include <algorithm>
 #include <climits>
+#include <filesystem>
 
 #include "core/error.h"
 
 namespace anyact::learning::lam {
 
-LatentLabeler::LatentLabeler(LamFolder lam) : lam_(std::move(lam)) { lam_.model->eval(); }
+LatentLabeler::LatentLabeler(LamFolder lam) : lam_(std::move(lam)) {
+  lam_.model->eval();
+  const std::string backbone = lam_.dir + "/backbone.pt";
+  if (std::filesystem::exists(backbone)) backbone_id_ = BackboneId(backbone);
+}
+
+bool LatentLabeler::UsesCache(const Demo& demo) const {
+  return !backbone_id_.empty() && demo.features.num_patches > 0 &&
+         demo.features.backbone == backbone_id_ &&
+         demo.features.half.size() ==
+             size_t(demo.num_steps) * size_t(demo.features.num_patches) * size_t(demo.features.dim);
+}
 
 LatentLabels LatentLabeler::Label(const Demo& demo, int64_t batch) {
   const std::string source = "demo '" + demo.instruction + "' (" + demo.embodiment + ")";
-  if (demo.num_steps <= 0 || demo.height <= 0 || demo.width <= 0)
+  const bool cached = UsesCache(demo);
+  if (demo.num_steps <= 0 || (!cached && (demo.height <= 0 || demo.width <= 0)))
     throw core::ConfigError(source, "frames", std::to_string(demo.num_steps), "none to label");
   const FrameClock clock = ClockForEmbodiment(demo.embodiment, demo.control_rate_hz);
   int k = 0;
@@ -23,14 +36,23 @@ LatentLabels LatentLabeler::Label(const Demo& demo, int64_t batch) {
   }
   torch::NoGradGuard no_grad;
   const int64_t steps = demo.num_steps;
-  std::vector<torch::Tensor> parts;
-  for (int64_t s = 0; s < steps; s += batch) {
-    const int64_t n = std::min(batch, steps - s);
-    const uint8_t* first = demo.frames.data() + s * demo.height * demo.width * 3;
-    parts.push_back(lam_.backbone->Encode(
-        FramesToTensor(first, n, demo.height, demo.width, lam_.backbone->image_size())));
+  torch::Tensor features;
+  if (cached) {
+    const PatchFeatures& f = demo.features;
+    features = torch::from_blob(const_cast<uint16_t*>(f.half.data()), {steps, f.num_patches, f.dim},
+                                torch::kHalf)
+                   .to(torch::kFloat);
+  } else {
+    std::vector<torch::Tensor> parts;
+    for (int64_t s = 0; s < steps; s += batch) {
+      const int64_t n = std::min(batch, steps - s);
+      const uint8_t* first = demo.frames.data() + s * demo.height * demo.width * 3;
+      parts.push_back(lam_.backbone->Encode(
+          FramesToTensor(first, n, demo.height, demo.width, lam_.backbone->image_size())));
+    }
+    // Rounded as the cache keeps them, so both paths label alike.
+    features = torch::cat(parts).to(torch::kHalf).to(torch::kFloat);
   }
-  const torch::Tensor features = torch::cat(parts);
   // (o_t, o_min(t+k, T-1)) for every t: the last steps see the episode's end as their future.
   const torch::Tensor later = torch::clamp(torch::arange(steps) + k, 0, steps - 1);
   torch::Tensor words;

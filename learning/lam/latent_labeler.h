@@ -4,8 +4,12 @@
 //
 //   LatentLabeler labeler(LoadLamFolder("runs/lam_stage2"));   // a `train lam` output folder
 //   LatentLabels l = labeler.Label(demo);            // demo.actions are never read
+// A demo whose feature cache (`anyact features`) was made by the LAM's own backbone is labelled
+// from it; otherwise from its frames. Both paths round the features to fp16, as the cache keeps
+// them, so they give the same tokens.
 
 #include <cstdint>
+#include <string>
 
 #include "learning/datasets/hdf5_dataset.h"
 #include "learning/lam/lam_folder.h"
@@ -20,9 +24,12 @@ class LatentLabeler {
   LatentLabels Label(const Demo& demo, int64_t batch = 128);
 
   const LamFolder& lam() const { return lam_; }
+  // True when the demo's cached features are the LAM backbone's (Label reads no frames then).
+  bool UsesCache(const Demo& demo) const;
 
  private:
   LamFolder lam_;
+  std::string backbone_id_;  // BackboneId of the folder's backbone.pt; empty without one
 };
 
 }  // namespace anyact::learning::lam

@@ -137,6 +137,20 @@ TEST_F(LamToolsTest, TrainsBothStagesLabelsTheDatasetsAndInspects) {
   EXPECT_EQ(after.actions, before.actions);
   EXPECT_EQ(after.frames, before.frames);
 
+  // With the LAM backbone's features cached, labelling reads them instead of the frames and
+  // writes the very same tokens.
+  const learning::Demo from_frames = learning::DatasetReader::Open(File("arm7")).Read(0);
+  ASSERT_EQ(Run({"features", "--backbone", dir_ + "/s2/backbone.pt", "--data", File("arm7")}), 0)
+      << Slurp(last_log_);
+  ASSERT_EQ(Run({"label", "--lam", dir_ + "/s2", "--data", File("arm7"), File("hand")}), 0)
+      << Slurp(last_log_);
+  EXPECT_NE(Slurp(last_log_).find("arm7.h5: 2 of 2 demos labelled from the feature cache"),
+            std::string::npos)
+      << Slurp(last_log_);
+  EXPECT_NE(Slurp(last_log_).find("hand.h5: 0 of"), std::string::npos) << Slurp(last_log_);
+  const learning::Demo from_cache = learning::DatasetReader::Open(File("arm7")).Read(0);
+  EXPECT_EQ(from_cache.latent.tokens, from_frames.latent.tokens);
+
   ASSERT_EQ(Run({"lam", "inspect", "--lam", dir_ + "/s2", "--data", File("arm7"), File("hand"),
                  "--out", dir_ + "/grid.png", "--rows", "3", "--cols", "4", "--cell", "48"}),
             0)
