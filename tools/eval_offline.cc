@@ -73,7 +73,7 @@ class OfflineEpisodes {
     env_->Reset(episode);
     decoder_->Reset();
     sdk::ChunkEnsembler ensembler(
-        {.decay = sdk::RunnerOptions{}.ensemble_decay, .discrete = spec_.discrete()});
+        sdk::EnsembleParamsFor(spec_, sdk::RunnerOptions{}.ensemble_decay));
     std::optional<msg::Tokens> history;
     sim::EnvObservation obs;
     for (uint32_t step = 0; !env_->Done(); ++step) {

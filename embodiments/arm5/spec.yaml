@@ -14,7 +14,7 @@ action_space:
     - {name: j3, unit: rad, low: -1, high: 1, scale: 0.1}
     - {name: j4, unit: rad, low: -1, high: 1, scale: 0.1}
     - {name: j5, unit: rad, low: -1, high: 1, scale: 0.1}
-    - {name: gripper, unit: "1", low: -1, high: 1}          # -1 open, +1 closed
+    - {name: gripper, unit: "1", low: -1, high: 1, binary: true}  # -1 open, +1 closed
   chunk_size: 8               # 0.64 s at 12.5 Hz
 control_rate_hz: 12.5
 camera:

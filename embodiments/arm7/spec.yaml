@@ -14,7 +14,7 @@ action_space:
     - {name: rx, unit: rad, low: -1, high: 1, scale: 0.5}   # axis-angle
     - {name: ry, unit: rad, low: -1, high: 1, scale: 0.5}
     - {name: rz, unit: rad, low: -1, high: 1, scale: 0.5}
-    - {name: gripper, unit: "1", low: -1, high: 1}          # -1 open, +1 closed
+    - {name: gripper, unit: "1", low: -1, high: 1, binary: true}  # -1 open, +1 closed
   chunk_size: 12              # UniVLA's LIBERO chunk: 0.6 s at 20 Hz
 control_rate_hz: 20
 camera:

@@ -22,6 +22,14 @@ uint64_t EndStep(uint32_t step, int chunk_size) {
 
 }  // namespace
 
+EnsembleParams EnsembleParamsFor(const EmbodimentSpec& spec, double decay) {
+  EnsembleParams p{.decay = decay, .discrete = spec.discrete()};
+  for (size_t i = 0; i < spec.actions.size(); ++i)
+    if (spec.actions[i].binary && !p.discrete)
+      p.snap.push_back({int(i), float(spec.actions[i].low), float(spec.actions[i].high)});
+  return p;
+}
+
 void ChunkEnsembler::Add(uint32_t step, const ActionChunk& chunk) {
   const std::string shape = Shape(chunk.chunk_size, chunk.action_dim);
   if (chunk.chunk_size <= 0 || chunk.action_dim <= 0 ||
@@ -75,6 +83,8 @@ std::optional<std::vector<float>> ChunkEnsembler::ActionAt(uint32_t step) {
         total += weights[c];
       }
       action[d] = static_cast<float>(sum / total);
+      for (const EnsembleParams::Snap& s : params_.snap)
+        if (s.column == d) action[d] = action[d] < 0.5f * (s.low + s.high) ? s.low : s.high;
       continue;
     }
     std::map<long, double> votes;

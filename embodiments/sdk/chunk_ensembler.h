@@ -3,7 +3,9 @@
 // i the age of the chunk in steps, newest chunk i = 0). A chunk decoded at step s covers steps
 // s..s+chunk_size-1; the action for step t is the weighted mean of every stored chunk's row for t.
 // Discrete actions (navigation) take the weighted vote instead of the mean (per action column,
-// values rounded to integer ids; ties go to the newest chunk's id). Pure logic: no clocks.
+// values rounded to integer ids; ties go to the newest chunk's id). Two-state columns (a gripper,
+// spec.yaml `binary: true`) snap the mean to the nearer of low and high, as LIBERO's evaluations
+// binarise the gripper after ensembling. Pure logic: no clocks.
 
 #include <cstdint>
 #include <deque>
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "embodiments/sdk/decoder.h"
+#include "embodiments/sdk/embodiment_spec.h"
 
 namespace anyact::embodiments::sdk {
 
@@ -18,7 +21,15 @@ struct EnsembleParams {
   double decay = 0.1;     // weight exp(-decay * age)
   bool discrete = false;  // vote over integer action ids instead of averaging
   int max_chunks = 0;     // chunks kept (0: as many as can still cover a step, i.e. chunk_size)
+  struct Snap {
+    int column;
+    float low, high;
+  };
+  std::vector<Snap> snap;  // two-state columns of continuous actions
 };
+
+// The spec's ensembling: discrete for navigation, its binary dimensions snapped.
+EnsembleParams EnsembleParamsFor(const EmbodimentSpec& spec, double decay);
 
 class ChunkEnsembler {
  public:

@@ -124,13 +124,14 @@ void ReadDimensions(const SpecReader& r, const YAML::Node& space, EmbodimentSpec
   std::set<std::string> names;
   for (std::size_t i = 0; i < dims.size(); ++i) {
     const std::string path = "action_space.dimensions[" + std::to_string(i) + "]";
-    r.CheckMap(dims[i], path, {"name", "unit", "low", "high", "scale"});
+    r.CheckMap(dims[i], path, {"name", "unit", "low", "high", "scale", "binary"});
     ActionDimension d;
     d.name = r.Get<std::string>(dims[i], path, "name");
     d.unit = r.Get<std::string>(dims[i], path, "unit");
     d.low = r.Get<double>(dims[i], path, "low");
     d.high = r.Get<double>(dims[i], path, "high");
     d.scale = r.Number(dims[i], path, "scale", false, 1.0);
+    d.binary = r.Get<bool>(dims[i], path, "binary", false);
     if (d.name.empty() || !names.insert(d.name).second)
       r.Fail(path + ".name", d.name, "must be non-empty and unique");
     if (!std::isfinite(d.low)) r.Fail(path + ".low", Describe(dims[i]["low"]), "must be finite");

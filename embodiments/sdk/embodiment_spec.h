@@ -20,6 +20,7 @@ struct ActionDimension {
   std::string unit;           // e.g. "m", "rad", "1" (normalised), "id"
   double low = -1, high = 1;  // command range; a discrete action's ids are low..high
   double scale = 1;           // physical units per command unit (m or rad per unit); 1 if none
+  bool binary = false;        // two-state (a gripper): executed as low or high, never between
 };
 
 struct CameraSpec {

@@ -239,7 +239,7 @@ std::vector<EpisodeReport> Runner::Run(const std::vector<sim::EpisodeSpec>& epis
     s.env->Reset(spec);
     s.decoder->Reset();
     s.matcher.Cancel();
-    ChunkEnsembler ensembler({.decay = s.options.ensemble_decay, .discrete = s.spec.discrete()});
+    ChunkEnsembler ensembler(EnsembleParamsFor(s.spec, s.options.ensemble_decay));
     r.outcome = s.env->Outcome();
     s.Event(r, msg::EpisodeEventKind::kStart);
     std::optional<msg::Tokens> history;

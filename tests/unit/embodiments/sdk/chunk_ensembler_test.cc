@@ -21,6 +21,30 @@ ActionChunk Constant(int chunk_size, float id) {
   return Chunk(chunk_size, 1, std::vector<float>(static_cast<size_t>(chunk_size), id));
 }
 
+TEST(ChunkEnsemblerTest, BinaryColumnsSnapTheMeanToTheNearerEnd) {
+  // Column 1 is a gripper in [-1, 1]: chunks that disagree mid-transition give a mean of about
+  // 0.05, executed as closed; column 0 keeps its mean.
+  ChunkEnsembler ensembler({.snap = {{.column = 1, .low = -1, .high = 1}}});
+  ensembler.Add(0, Chunk(2, 2, {0, -1, 0, -1}));
+  ensembler.Add(1, Chunk(2, 2, {1, 1, 1, 1}));
+  const std::vector<float> a = *ensembler.ActionAt(1);
+  EXPECT_NEAR(a[0], 1 / (1 + std::exp(-0.1)), 1e-6);
+  EXPECT_EQ(a[1], 1.0f);
+  ensembler.Reset();
+  ensembler.Add(0, Chunk(2, 2, {0.5f, -0.2f, 0.5f, -0.2f}));
+  EXPECT_EQ(ensembler.ActionAt(0), (std::vector<float>{0.5f, -1.0f}));
+  // From a spec: the gripper column of the arms, none for navigation's ids.
+  EmbodimentSpec arm;
+  arm.kind = EmbodimentKind::kArm;
+  arm.actions = {{.name = "dx"}, {.name = "gripper", .low = 0, .high = 2, .binary = true}};
+  const EnsembleParams p = EnsembleParamsFor(arm, 0.1);
+  ASSERT_EQ(p.snap.size(), 1u);
+  EXPECT_EQ(p.snap[0].column, 1);
+  EXPECT_EQ(p.snap[0].high, 2.0f);
+  arm.kind = EmbodimentKind::kNavigation;
+  EXPECT_TRUE(EnsembleParamsFor(arm, 0.1).snap.empty());
+}
+
 TEST(ChunkEnsemblerTest, SingleChunkReturnsItsRows) {
   ChunkEnsembler ensembler;
   ensembler.Add(10, Chunk(3, 2, {1, 2, 3, 4, 5, 6}));

@@ -73,6 +73,10 @@ TEST_F(EmbodimentSpecTest, ChunksAndProprioAsUniVla) {
     EXPECT_EQ(spec.proprio_axis_angle_at, spec.discrete() ? -1 : 3) << name;
     EXPECT_EQ(spec.camera.width, 128) << name;
     EXPECT_EQ(spec.camera.height, 128) << name;
+    // The gripper, the arms' last dimension, is two-state; nothing else is.
+    for (size_t i = 0; i < spec.actions.size(); ++i)
+      EXPECT_EQ(spec.actions[i].binary, !spec.discrete() && i + 1 == spec.actions.size())
+          << name << " " << spec.actions[i].name;
   }
 }
 
@@ -223,6 +227,8 @@ TEST_F(BadSpecTest, ErrorsNameFileKeyAndValue) {
       {"proprio_dim: 8\n", "proprio_dim: 8\nproprio_axis_angle_at: -2\n",
        "proprio_axis_angle_at=-2: must be >= -1"},
       {"unit: rad, ", "", "action_space.dimensions[3].unit='': missing"},
+      {"high: 1}\n  chunk", "high: 1, binary: maybe}\n  chunk",
+       "action_space.dimensions[4].binary=maybe: must be"},
       {"chunk_size: 6", "chunk_size: six", "action_space.chunk_size=six: must be an integer"},
       {"chunk_size: 6", "chunk_size: 0", "action_space.chunk_size=0: must be >= 1"},
       {"control_rate_hz: 10", "control_rate_hz: 0", "control_rate_hz=0: must be > 0"},
