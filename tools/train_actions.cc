@@ -5,8 +5,10 @@
 //   backbone, instruction encoder, transformer and head, trained end to end on the actions with no
 //   latent tokens (the policy's token head is pinned to code 0, so it serves like any models
 //   folder). With --train-backbone the backbone learns too, from frames with random shifts, and
-//   the folder ships the trained one. Continuous actions: L1 on actions scaled to [-1, 1] by their
-//   1st/99th percentiles (kept in the decoder); discrete ones: cross-entropy per step.
+//   the folder ships the trained one. Continuous actions: L2 (--loss l1 for L1) on actions scaled
+//   to [-1, 1] by their 1st/99th percentiles (kept in the decoder); discrete ones: cross-entropy
+//   per step. L2 because the expert's short bursts (4 steps at full speed) are timed ambiguously
+//   from one frame: L1's conditional median is then 0, L2's mean moves the arm the right way.
 
 #include <cstdio>
 #include <filesystem>
@@ -44,6 +46,7 @@ struct TrainActionsOptions {
   bool spatial = true;          // and a linear read-out of all visual embeddings
   bool train_backbone = false;  // bc: the backbone learns with the head, from frames
   int64_t shift = 8;            // and frames are shifted by up to this many pixels in training
+  std::string loss = "l2";  // continuous actions: l2 or l1 on the scaled chunk (l2 measured better)
   int64_t hidden = 128;
   int64_t dim = 64, layers = 2, heads = 4, ff_dim = 128;  // bc's transformer, the policy's sizes
 };
@@ -56,8 +59,10 @@ torch::Tensor Target(const torch::Tensor& chunk, const dec::LatentDecoder& d) {
 }
 
 torch::Tensor ActionLoss(const torch::Tensor& y, const torch::Tensor& target, bool discrete,
-                         torch::Reduction::Reduction reduction = torch::Reduction::Mean) {
+                         torch::Reduction::Reduction reduction = torch::Reduction::Mean,
+                         const std::string& kind = "l1") {
   if (discrete) return torch::cross_entropy_loss(y.flatten(0, 1), target.flatten(), {}, reduction);
+  if (kind == "l2") return torch::mse_loss(y, target, reduction);
   return torch::l1_loss(y, target, reduction);
 }
 
@@ -195,8 +200,8 @@ int Run(const TrainActionsOptions& o) {
   hooks.step = [&] {
     const std::vector<int64_t> ids = data.SampleTrain(o.loop.batch);
     const pol::StepBatch b = data.Gather(ids);
-    const torch::Tensor loss =
-        ActionLoss(forward(ids, b), Target(b.chunk, decoder), spec.discrete());
+    const torch::Tensor loss = ActionLoss(forward(ids, b), Target(b.chunk, decoder),
+                                          spec.discrete(), torch::Reduction::Mean, o.loss);
     loss.backward();
     return std::vector<double>{loss.item<double>()};
   };
@@ -249,6 +254,7 @@ int Run(const TrainActionsOptions& o) {
   r.settings.emplace_back("chunk_size", std::to_string(spec.chunk_size));
   r.settings.emplace_back("proprio_dim", std::to_string(d.proprio_dim));
   r.settings.emplace_back("spatial_readout", d.num_visual > 0 ? "yes" : "no");
+  if (!spec.discrete()) r.settings.emplace_back("loss", o.loss);
   r.settings.emplace_back("backbone", backbone.on()
                                           ? "trained here, shift " + std::to_string(o.shift)
                                           : std::string("frozen"));
@@ -272,6 +278,9 @@ void AddCommon(CLI::App* sub, TrainActionsOptions* o) {
   sub->add_option("--fraction", o->fraction, "share of its demos to learn from (data efficiency)")
       ->capture_default_str();
   sub->add_option("--hidden", o->hidden, "the head's hidden width")->capture_default_str();
+  sub->add_option("--loss", o->loss, "continuous actions' training loss (validation reports L1)")
+      ->check(CLI::IsMember({"l1", "l2"}))
+      ->capture_default_str();
   sub->add_flag("!--no-spatial", o->spatial,
                 "attention pooling only, no linear read-out of all visual embeddings");
   sub->add_flag("!--no-proprio", o->proprio,

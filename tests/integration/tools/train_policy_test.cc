@@ -165,21 +165,22 @@ TEST_F(TrainPolicyTest, ATrainedBackboneShipsInTheModelsFolder) {
   const std::string lam_backbone = ReadFile(dir_ + "/s2/backbone.pt");
   const std::string bc = dir_ + "/bc_trained";
   ASSERT_EQ(Run(Loop({"train", "bc", "--embodiment", "arm7", "--backbone", dir_ + "/s2/backbone.pt",
-                      "--data", Unlabelled(), "--out", bc, "--train-backbone", "--shift", "4"},
+                      "--data", Unlabelled(), "--out", bc, "--train-backbone", "--shift", "4",
+                      "--loss", "l2"},
                      "4")),
             0)
       << ReadFile(last_log_);
   EXPECT_NE(ReadFile(bc + "/backbone.pt"), lam_backbone);
   EXPECT_NE(ReadFile(bc + "/bc_arm7.yaml").find("trained here, shift 4"), std::string::npos);
+  EXPECT_NE(ReadFile(bc + "/bc_arm7.yaml").find("loss: l2"), std::string::npos);
   ASSERT_EQ(Run({"eval", "offline", "--models", bc, "--embodiment", "arm7", "--suite", "spatial",
                  "--tasks", "0", "--max-steps", "14"}),
             0)
       << ReadFile(last_log_);
 
   const std::string m = dir_ + "/policy_trained";
-  const std::vector<std::string> policy = {"train",         "policy", "--lam", dir_ + "/s2",
-                                           "--data",        Data(),   "--out", m,
-                                           "--train-backbone"};
+  const std::vector<std::string> policy = {"train", "policy", "--lam", dir_ + "/s2",      "--data",
+                                           Data(),  "--out",  m,       "--train-backbone"};
   ASSERT_EQ(Run(Loop(policy, "3")), 0) << ReadFile(last_log_);
   const std::string after3 = ReadFile(m + "/backbone.pt");
   EXPECT_NE(after3, lam_backbone);
