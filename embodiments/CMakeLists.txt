@@ -8,7 +8,8 @@ target_compile_definitions(anyact_embodiment_spec PRIVATE
 anyact_warnings(anyact_embodiment_spec)
 
 # Pure logic of the runner: time is an input, no DDS.
-add_library(anyact_sdk_logic sdk/chunk_ensembler.cc sdk/reply_matcher.cc sdk/deadline_watchdog.cc)
+add_library(anyact_sdk_logic sdk/chunk_ensembler.cc sdk/reply_matcher.cc sdk/deadline_watchdog.cc
+            sdk/token_history.cc)
 target_include_directories(anyact_sdk_logic PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(anyact_sdk_logic PUBLIC anyact_core)
 anyact_warnings(anyact_sdk_logic)

@@ -141,6 +141,7 @@ int RunClient(const ClientOptions& o) {
   rop.suite = suite;
   rop.watchdog.deadline_ns = int64_t(o.deadline_ms) * 1'000'000;
   rop.watchdog.resend_ns = 2 * rop.watchdog.deadline_ns;
+  rop.history_k = spec.FrameInterval(learning::policy::ReadManifest(o.models).history_window_s);
   sdk::Runner runner(participant.get(), spec, env.get(), decoder.get(), rop);
   core::LogInfo("{}: {} episodes of {} through the policy server ({} clock)", spec.name,
                 episodes.size(), rop.suite, o.clock);

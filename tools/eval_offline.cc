@@ -16,7 +16,9 @@
 #include "core/progress.h"
 #include "embodiments/robots.h"
 #include "embodiments/sdk/runner.h"
+#include "embodiments/sdk/token_history.h"
 #include "learning/decoders/torch_decoder.h"
+#include "learning/policy/model_folder.h"
 #include "policy_server/model_host.h"
 #include "tools/episode_videos.h"
 #include "tools/eval_episodes.h"
@@ -58,6 +60,7 @@ class OfflineEpisodes {
                                                 .max_steps = o.set.max_steps,
                                                 .oracle_stop = o.set.oracle_stop});
     decoder_ = learning::decoders::LoadTorchDecoder(o.set.models, spec_);
+    history_k_ = spec_.FrameInterval(learning::policy::ReadManifest(o.set.models).history_window_s);
     host_ = policy_server::ModelHost::Load(o.set.models, {.temperature = o.set.temperature,
                                                           .top_p = o.set.top_p,
                                                           .seed = o.set.seed,
@@ -66,7 +69,7 @@ class OfflineEpisodes {
   const sim::Environment& env() const { return *env_; }
 
   // One episode as the runner plays it in lock-step (--clock sim): observe, request, decode,
-  // ensemble, apply; the next request carries this step's tokens as history.
+  // ensemble, apply; a request carries the tokens of k steps earlier as history.
   EpisodeRow Run(const sim::EpisodeSpec& episode, const std::string& render) {
     EpisodeVideos video(render, spec_.name + "_" + suite_, spec_.control_rate_hz);
     const uint64_t id = sdk::EpisodeId(suite_, 0, episode);
@@ -74,10 +77,11 @@ class OfflineEpisodes {
     decoder_->Reset();
     sdk::ChunkEnsembler ensembler(
         sdk::EnsembleParamsFor(spec_, sdk::RunnerOptions{}.ensemble_decay));
-    std::optional<msg::Tokens> history;
+    sdk::TokenHistory past(history_k_);
     sim::EnvObservation obs;
     for (uint32_t step = 0; !env_->Done(); ++step) {
       env_->Observe(&obs);
+      const std::optional<msg::Tokens> history = past.For(step);
       video.Frame(id, episode.task, episode.trial, obs);
       const msg::Observation request = sdk::MakeRequest(spec_.id, id, step, obs, history);
       policy_server::HostReply reply = std::move(host_->Run({&request}).front());
@@ -92,7 +96,7 @@ class OfflineEpisodes {
       latent.visual_embeddings = reply.visual_embeddings;
       latent.proprio = obs.proprio;
       ensembler.Add(step, decoder_->Decode(latent));
-      history = reply.tokens;
+      past.Add(step, reply.tokens);
       const std::optional<std::vector<float>> action = ensembler.ActionAt(step);
       if (action)
         env_->Apply(*action);
@@ -124,6 +128,7 @@ class OfflineEpisodes {
   std::unique_ptr<sim::Environment> env_;
   std::unique_ptr<sdk::Decoder> decoder_;
   std::unique_ptr<policy_server::ModelHost> host_;
+  int history_k_ = 1;
 };
 
 int RunOffline(const EvalOfflineOptions& o) {

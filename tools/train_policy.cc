@@ -15,6 +15,7 @@
 #include "core/progress.h"
 #include "learning/datasets/patch_features.h"
 #include "learning/lam/lam_blocks.h"
+#include "learning/lam/lam_folder.h"
 #include "learning/lam/torch_threads.h"
 #include "learning/policy/latent_policy.h"
 #include "learning/policy/model_folder.h"
@@ -143,6 +144,7 @@ int Run(const TrainPolicyOptions& o) {
   }
   m.trained = true;
   m.seed = o.loop.seed;
+  m.history_window_s = learning::lam::ReadPairParams(o.lam).window_s;  // what the labels used
   m.version = "policy-s" + std::to_string(o.loop.seed) + "-" + std::to_string(loop.step());
   m.note = "trained by `anyact train policy` (policy.yaml); decoders by `anyact train decoder`";
   pol::WriteManifest(m);

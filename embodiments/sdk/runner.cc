@@ -9,6 +9,7 @@
 #include "core/log.h"
 #include "core/stats.h"
 #include "embodiments/sdk/reply_matcher.h"
+#include "embodiments/sdk/token_history.h"
 
 namespace anyact::embodiments::sdk {
 namespace {
@@ -242,12 +243,14 @@ std::vector<EpisodeReport> Runner::Run(const std::vector<sim::EpisodeSpec>& epis
     ChunkEnsembler ensembler(EnsembleParamsFor(s.spec, s.options.ensemble_decay));
     r.outcome = s.env->Outcome();
     s.Event(r, msg::EpisodeEventKind::kStart);
+    TokenHistory past(s.options.history_k);
     std::optional<msg::Tokens> history;
     sim::EnvObservation obs;
     uint32_t step = 0;
     int64_t tick = core::SteadyNs();
     while (!s.env->Done() && !stop.load()) {
       s.env->Observe(&obs);
+      history = past.For(step);
       std::optional<msg::LatentAction> reply;
       if (s.options.clock == ClockMode::kSim) {
         // Lock-step: the simulator waits for the reply to this very observation.
@@ -266,7 +269,7 @@ std::vector<EpisodeReport> Runner::Run(const std::vector<sim::EpisodeSpec>& epis
       }
       if (reply) {
         ensembler.Add(reply->step, s.Decode(*reply, &r));
-        history = reply->tokens;
+        past.Add(reply->step, reply->tokens);
       }
       const std::optional<std::vector<float>> action = ensembler.ActionAt(step);
       const bool hold = !action || s.watchdog.Poll(core::SteadyNs()) == WatchdogState::kHolding;

@@ -47,6 +47,7 @@ struct RunnerOptions {
   double ensemble_decay = 0.1;  // UniVLA's exp(-0.1 i)
   std::string suite;            // reported in EpisodeEvents (suite or navigation split)
   uint64_t episode_base = 0;    // episode ids are episode_base + index (0: from the clock)
+  int history_k = 1;            // a request's history: the tokens of k steps earlier (TokenHistory)
 };
 
 // Latency of one accepted reply, split by stage (microseconds).

@@ -31,8 +31,9 @@ ModelManifest ReadManifest(const std::string& dir) {
   } catch (const YAML::Exception& e) {
     throw core::ConfigError(file, "manifest", "", e.what());
   }
-  static const std::set<std::string> kKeys = {"version", "trained", "seed",     "backbone",
-                                              "policy",  "words",   "decoders", "note"};
+  static const std::set<std::string> kKeys = {"version",  "trained", "seed",
+                                              "backbone", "policy",  "words",
+                                              "decoders", "note",    "history_window_s"};
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     if (!kKeys.count(key)) throw core::ConfigError(file, key, "", "unknown key");
@@ -48,11 +49,15 @@ ModelManifest ReadManifest(const std::string& dir) {
     m.policy = root["policy"].as<std::string>(m.policy);
     m.words = root["words"].as<std::string>(m.words);
     m.note = root["note"].as<std::string>("");
+    m.history_window_s = root["history_window_s"].as<double>(m.history_window_s);
     for (const auto& kv : root["decoders"])
       m.decoders[kv.first.as<std::string>()] = kv.second.as<std::string>();
   } catch (const YAML::Exception& e) {
     throw core::ConfigError(file, "manifest", "", e.what());
   }
+  if (!(m.history_window_s > 0))
+    throw core::ConfigError(file, "history_window_s", std::to_string(m.history_window_s),
+                            "must be > 0");
   for (const std::string& f : {m.backbone, m.policy, m.words}) {
     if (!std::filesystem::exists(m.Path(f)))
       throw core::ConfigError(file, "file", f, "missing from " + dir);
@@ -71,6 +76,7 @@ void WriteManifest(const ModelManifest& m) {
   out << YAML::Key << "decoders" << YAML::Value << YAML::BeginMap;
   for (const auto& [name, file] : m.decoders) out << YAML::Key << name << YAML::Value << file;
   out << YAML::EndMap;
+  out << YAML::Key << "history_window_s" << YAML::Value << m.history_window_s;
   out << YAML::Key << "note" << YAML::Value << m.note << YAML::EndMap;
   std::ofstream f(m.dir + "/manifest.yaml");
   f << out.c_str() << "\n";

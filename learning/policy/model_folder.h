@@ -22,6 +22,9 @@ struct ModelManifest {
   std::string words = "words.txt";
   std::map<std::string, std::string> decoders;  // embodiment -> file, relative to dir
   std::string note;                             // how the weights were made (command, data)
+  // The LAM's window: a request's history is the policy's tokens for the observation this long
+  // ago (k = the robot's FrameInterval of it), as `anyact label` wrote history for training.
+  double history_window_s = 1.0;
   std::string Path(const std::string& file) const { return dir + "/" + file; }
   // Throws core::ConfigError naming the manifest and `embodiment` when it has no decoder.
   std::string DecoderPath(const std::string& embodiment) const;

@@ -6,6 +6,7 @@ target_compile_definitions(embodiment_spec_test PRIVATE ANYACT_SOURCE_DIR="${PRO
 
 anyact_test(sdk_logic_test
   SOURCES sdk/chunk_ensembler_test.cc sdk/reply_matcher_test.cc sdk/deadline_watchdog_test.cc
+          sdk/token_history_test.cc
   LIBS anyact_sdk_logic
   LABELS unit)
 
