@@ -66,10 +66,11 @@ torch::Tensor ActionLoss(const torch::Tensor& y, const torch::Tensor& target, bo
   return torch::l1_loss(y, target, reduction);
 }
 
-// BC's history input: what the runner sends, nothing at a demo's first step, else code 0s.
-torch::Tensor PinnedHistory(const torch::Tensor& first, int64_t n) {
-  return torch::where(first.unsqueeze(1), torch::full({first.size(0), n}, pol::kNoHistory),
-                      torch::zeros({first.size(0), n}, torch::kLong));
+// BC's history input: what the runner sends (sdk::TokenHistory), nothing in a demo's first k
+// steps, then the tokens of k steps earlier: code 0s.
+torch::Tensor PinnedHistory(const torch::Tensor& step, int64_t k, int64_t n) {
+  return torch::where(step.lt(k).unsqueeze(1), torch::full({step.size(0), n}, pol::kNoHistory),
+                      torch::zeros({step.size(0), n}, torch::kLong));
 }
 
 int Run(const TrainActionsOptions& o) {
@@ -140,6 +141,8 @@ int Run(const TrainActionsOptions& o) {
     trunk = pol::LoadPolicy(m.Path(m.policy));
   }
   const int64_t n = trunk->options().num_tokens, p = trunk->options().num_patches;
+  // The runner's history interval (sdk::TokenHistory), which BC's pinned history mirrors.
+  const int64_t history_k = spec.FrameInterval(m.history_window_s);
   torch::Tensor visual, action;  // frozen trunk: S x P x d and S x N x d, fp16 as on the wire
   if (!o.bc) {
     torch::NoGradGuard no_grad;
@@ -188,8 +191,9 @@ int Run(const TrainActionsOptions& o) {
     }
     const torch::Tensor features = backbone.Features(b);
     const int64_t rows = features.size(0);
-    const pol::PolicyOutput y = trunk->Export(features, b.words, PinnedHistory(b.first, n),
-                                              torch::zeros({rows, n}, torch::kLong));
+    const pol::PolicyOutput y =
+        trunk->Export(features, b.words, PinnedHistory(b.step, history_k, n),
+                      torch::zeros({rows, n}, torch::kLong));
     return decoder->forward(y.visual_embeddings, y.action_embeddings, b.proprio);
   };
   const std::vector<int64_t> val = FirstSteps(data.val_steps());

@@ -63,6 +63,7 @@ StepData StepData::Load(const std::vector<std::string>& files, const StepDataOpt
     return std::tie(a.first.file, a.first.index) < std::tie(b.first.file, b.first.index);
   });
 
+  std::vector<torch::Tensor> steps_in_demo;
   std::vector<torch::Tensor> features, frames, words_rows, demo_of, tokens, history, first, chunk,
       proprio;
   std::optional<DatasetReader> reader;
@@ -104,6 +105,7 @@ StepData StepData::Load(const std::vector<std::string>& files, const StepDataOpt
     torch::Tensor f = torch::zeros({t}, torch::kBool);
     f[0] = true;
     first.push_back(f);
+    steps_in_demo.push_back(torch::arange(t));
     if (o.labels) {
       const int64_t n = d.latent.num_tokens;
       tokens.push_back(torch::tensor(d.latent.tokens).view({t, n}).to(torch::kLong));
@@ -130,7 +132,8 @@ StepData StepData::Load(const std::vector<std::string>& files, const StepDataOpt
   try {
     s.features_ = Cat(features), s.frames_ = Cat(frames), s.words_ = Cat(words_rows),
     s.demo_of_ = Cat(demo_of);
-    s.first_ = Cat(first), s.tokens_ = Cat(tokens), s.history_ = Cat(history);
+    s.first_ = Cat(first), s.step_ = Cat(steps_in_demo), s.tokens_ = Cat(tokens),
+    s.history_ = Cat(history);
     s.chunk_ = Cat(chunk);
     s.proprio_ = proprio.size() == words_rows.size() ? Cat(proprio) : torch::Tensor();
   } catch (const c10::Error& e) {
@@ -148,6 +151,7 @@ StepBatch StepData::Gather(const std::vector<int64_t>& step_ids) const {
   if (frames_.defined()) b.frames = frames_.index_select(0, ids).to(torch::kFloat).div(255);
   b.words = words_.index_select(0, demo_of_.index_select(0, ids));
   b.first = first_.index_select(0, ids);
+  b.step = step_.index_select(0, ids);
   if (tokens_.defined()) {
     b.tokens = tokens_.index_select(0, ids);
     b.history = history_.index_select(0, ids);

@@ -38,6 +38,7 @@ struct StepBatch {
   torch::Tensor tokens;    // B x N int64 (when labelled)
   torch::Tensor history;   // B x N int64, policy::kNoHistory at a demo's first step
   torch::Tensor first;     // B bool: a demo's first step (no history at serving time either)
+  torch::Tensor step;      // B int64: the step's index in its demo
   torch::Tensor chunk;     // B x C x A float: actions t..t+C-1 (discrete robots: action ids)
   torch::Tensor proprio;   // B x proprio_dim float (empty when the demos have none)
 };
@@ -78,7 +79,7 @@ class StepData {
   torch::Tensor frames_;    // S x 3 x size x size uint8
   torch::Tensor words_;     // demos x W
   torch::Tensor demo_of_;   // S int64
-  torch::Tensor tokens_, history_, first_, chunk_, proprio_;
+  torch::Tensor tokens_, history_, first_, step_, chunk_, proprio_;
   std::vector<int64_t> train_, val_;
   std::map<std::string, EmbodimentSummary> summary_;
   std::vector<std::string> demo_names_;
