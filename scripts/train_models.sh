@@ -1,24 +1,25 @@
 #!/usr/bin/env bash
 # Trains a models folder from data this project generates with fixed seeds, stage by stage:
-# demos -> LAM (stage 1 with backbone pretraining, stage 2) -> labels -> feature cache ->
-# generalist policy -> each robot's decoder, plus the direct-BC baseline on the same demos.
+# demos -> LAM (stage 1 with backbone pretraining, stage 2) -> feature cache -> labels ->
+# generalist policy -> each robot's decoder on the frozen policy, plus the direct-BC baseline.
 # Every stage resumes: rerun the script after a stop and it continues where it was; a stage that
-# finished is skipped (its marker is in $WORK/done).
+# finished is skipped (its marker and wall seconds are in $WORK/done).
 #
-#   scripts/train_models.sh                      # arm7 on the Spatial suite
-#   EMBODIMENTS="arm7 arm6" SUITES="spatial goal" OUT=models/mine scripts/train_models.sh
+#   scripts/train_models.sh            # what models/default and models/bc_arm7 were made with
+#   WORK=runs/mine OUT=models/mine scripts/train_models.sh
+#
+# The LAM and the policy learn from arm7's Spatial demos (PRETRAIN); the arm6 (Goal) and
+# navigation decoders are then trained on that frozen policy from their own demos.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=${ANYACT:-build/bin/anyact}
 WORK=${WORK:-runs/train}
 OUT=${OUT:-$WORK/models}
-EMBODIMENTS=${EMBODIMENTS:-arm7}
-SUITES=${SUITES:-spatial}
-DEMOS=${DEMOS:-50}
+BC_OUT=${BC_OUT:-$WORK/bc_arm7}
 LAM="--model-dim 64 --blocks 2 --heads 4 --batch 32"
-POLICY_STEPS=${POLICY_STEPS:-4000}
-DECODER_STEPS=${DECODER_STEPS:-3000}
-BC_STEPS=${BC_STEPS:-4000}
+POLICY_STEPS=${POLICY_STEPS:-3000}
+DECODER="--steps ${DECODER_STEPS:-3000} --warmup 100 --lr 1e-3"
+BC="--steps ${BC_STEPS:-1500} --warmup 100 --lr 1e-3"
 mkdir -p "$WORK/data" "$WORK/done"
 
 stage() {
@@ -34,29 +35,30 @@ stage() {
   echo "$((SECONDS - start)) s" > "$WORK/done/$name"
 }
 
-DATA=()
-for e in $EMBODIMENTS; do
-  for s in $SUITES; do
-    f="$WORK/data/${e}_${s}.h5"
-    stage "data_${e}_${s}" "$B" datagen arm --embodiment "$e" --suite "$s" --demos "$DEMOS" \
-      --seed 1 --out "$f"
-    DATA+=("$f")
-  done
-done
+ARM7="$WORK/data/arm7_spatial.h5"
+ARM6="$WORK/data/arm6_goal.h5"
+NAV="$WORK/data/nav_train.h5"
+stage data_arm7 "$B" datagen arm --embodiment arm7 --suite spatial --demos 50 --seed 1 --out "$ARM7"
+stage data_arm6 "$B" datagen arm --embodiment arm6 --suite goal --demos 20 --seed 1 --out "$ARM6"
+stage nav_episodes "$B" datagen nav-episodes --out "$WORK/data/r2r" --scale 0.05
+stage data_nav "$B" datagen nav --episodes "$WORK/data/r2r" --split train --out "$NAV"
 
-stage lam_stage1 "$B" train lam --stage 1 --out "$WORK/lam_s1" --data "${DATA[@]}" $LAM \
+stage lam_stage1 "$B" train lam --stage 1 --out "$WORK/lam_s1" --data "$ARM7" $LAM \
   --steps 2000 --backbone-steps 1000 --resume
 stage lam_stage2 "$B" train lam --stage 2 --init "$WORK/lam_s1" --out "$WORK/lam_s2" \
-  --data "${DATA[@]}" $LAM --steps 1000 --resume
-stage label "$B" label --lam "$WORK/lam_s2" --data "${DATA[@]}"
-stage features "$B" features --backbone "$WORK/lam_s2/backbone.pt" --data "${DATA[@]}"
-stage policy "$B" train policy --lam "$WORK/lam_s2" --data "${DATA[@]}" --out "$OUT" \
-  --steps "$POLICY_STEPS" --resume
-for e in $EMBODIMENTS; do
-  stage "decoder_$e" "$B" train decoder --models "$OUT" --embodiment "$e" --data "${DATA[@]}" \
-    --steps "$DECODER_STEPS" --resume
-  stage "bc_$e" "$B" train bc --embodiment "$e" --backbone "$WORK/lam_s2/backbone.pt" \
-    --data "${DATA[@]}" --out "$OUT-bc-$e" --steps "$BC_STEPS" --resume
-done
-echo "== wall time per stage (s):"
+  --data "$ARM7" $LAM --steps 1000 --resume
+# The cache first: labelling then reads it instead of re-running the backbone.
+stage features "$B" features --backbone "$WORK/lam_s2/backbone.pt" --data "$ARM7" "$ARM6" "$NAV"
+stage label "$B" label --lam "$WORK/lam_s2" --data "$ARM7" "$ARM6" "$NAV"
+stage policy "$B" train policy --lam "$WORK/lam_s2" --data "$ARM7" --out "$OUT" \
+  --steps "$POLICY_STEPS" --threads 1 --resume
+stage decoder_arm7 "$B" train decoder --models "$OUT" --embodiment arm7 --data "$ARM7" $DECODER \
+  --threads 1 --resume
+stage decoder_arm6 "$B" train decoder --models "$OUT" --embodiment arm6 --data "$ARM6" $DECODER \
+  --threads 1 --resume
+stage decoder_nav "$B" train decoder --models "$OUT" --embodiment planar_nav --data "$NAV" \
+  $DECODER --threads 1 --resume
+stage bc_arm7 "$B" train bc --embodiment arm7 --backbone "$WORK/lam_s2/backbone.pt" \
+  --data "$ARM7" --out "$BC_OUT" $BC --threads 1 --resume
+echo "== wall time per stage:"
 for f in "$WORK"/done/*; do echo "$(basename "$f"): $(cat "$f")"; done

@@ -167,3 +167,21 @@ add_executable(policy_bench bench/policy_bench.cc)
 target_link_libraries(policy_bench PRIVATE anyact_policy anyact_decoders benchmark::benchmark)
 set_target_properties(policy_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 anyact_warnings(policy_bench)
+
+# The shipped models still reach their recorded results (models/regression.yaml).
+foreach(kind fast slow)
+  if(kind STREQUAL "slow")
+    set(label slow)
+    set(slow 1)
+  else()
+    set(label integration)
+    set(slow 0)
+  endif()
+  anyact_test(shipped_models_${kind}_test
+    SOURCES integration/models/shipped_models_test.cc
+    LIBS anyact_core yaml-cpp
+    LABELS ${label} TIMEOUT 900)
+  target_compile_definitions(shipped_models_${kind}_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>"
+                             ANYACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ANYACT_SLOW=${slow})
+  add_dependencies(shipped_models_${kind}_test anyact)
+endforeach()

@@ -1,0 +1,14 @@
+# The shipped models' small fixed evaluations: tests/integration/models/shipped_models_test runs
+# `anyact eval offline --models models/<models> --embodiment <embodiment> <args> --temperature 0
+# --workers 2` for each row and expects at least `successes` - `slack` of `episodes`. The
+# successes were measured with that command when the models were trained; slack allows for
+# floating-point differences between machines. Rows with `slow: true` run under the slow label.
+checks:
+  - {models: default, embodiment: arm7, args: [--suite, spatial, --trials, "1"],
+     episodes: 10, successes: 3, slack: 1}
+  - {models: default, embodiment: arm6, args: [--suite, goal, --trials, "1"],
+     episodes: 10, successes: 1, slack: 0}
+  - {models: default, embodiment: planar_nav, args: [--nav, val_unseen, --trials, "3", --oracle-stop],
+     episodes: 3, successes: 1, slack: 0}
+  - {models: default, embodiment: arm7, args: [--suite, spatial, --trials, "10"],
+     episodes: 100, successes: 30, slack: 5, slow: true}
