@@ -12,3 +12,7 @@ checks:
      episodes: 3, successes: 1, slack: 0}
   - {models: default, embodiment: arm7, args: [--suite, spatial, --trials, "10"],
      episodes: 100, successes: 30, slack: 5, slow: true}
+  - {models: bc_arm7, embodiment: arm7, args: [--suite, spatial, --trials, "1"],
+     episodes: 10, successes: 3, slack: 1}
+  - {models: bc_arm7, embodiment: arm7, args: [--suite, spatial, --trials, "10"],
+     episodes: 100, successes: 28, slack: 5, slow: true}

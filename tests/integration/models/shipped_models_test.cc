@@ -53,7 +53,14 @@ std::pair<int, int> Summary(const std::string& log, const std::string& embodimen
   return {std::stoi(m[1]), std::stoi(m[2])};
 }
 
-TEST(ShippedModelsTest, EachReachesItsRecordedResult) {
+// One name per binary: CTest labels tests by name, and the two binaries carry different labels.
+#if ANYACT_SLOW
+#define ANYACT_SHIPPED_ROWS SlowRowsReachTheirRecordedResults
+#else
+#define ANYACT_SHIPPED_ROWS FastRowsReachTheirRecordedResults
+#endif
+
+TEST(ShippedModelsTest, ANYACT_SHIPPED_ROWS) {
   ASSERT_TRUE(fs::exists(kRegression)) << kRegression;
   const std::vector<Check> checks = Checks();
   int run = 0;
