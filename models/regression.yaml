@@ -6,10 +6,12 @@
 checks:
   - {models: default, embodiment: arm7, args: [--suite, spatial, --trials, "1"],
      episodes: 10, successes: 3, slack: 1}
-  - {models: default, embodiment: arm6, args: [--suite, goal, --trials, "1"],
-     episodes: 10, successes: 1, slack: 0}
-  - {models: default, embodiment: planar_nav, args: [--nav, val_unseen, --trials, "3", --oracle-stop],
-     episodes: 3, successes: 1, slack: 0}
+  # arm6's one task it mostly solves (turn on the stove), so the check has room to fail.
+  - {models: default, embodiment: arm6, args: [--suite, goal, --tasks, "7", --trials, "5"],
+     episodes: 5, successes: 4, slack: 1}
+  - {models: default, embodiment: planar_nav,
+     args: [--nav, val_unseen, --nav-scale, "0.05", --trials, "12", --oracle-stop],
+     episodes: 12, successes: 3, slack: 1}
   - {models: default, embodiment: arm7, args: [--suite, spatial, --trials, "10"],
      episodes: 100, successes: 30, slack: 5, slow: true}
   - {models: bc_arm7, embodiment: arm7, args: [--suite, spatial, --trials, "1"],
