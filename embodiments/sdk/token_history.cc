@@ -11,7 +11,8 @@ TokenHistory::TokenHistory(int k) : k_(k) {
 }
 
 void TokenHistory::Add(uint32_t step, const msg::Tokens& tokens) {
-  if (!past_.empty() && past_.back().first >= step) past_.pop_back();  // a step replied again
+  if (!past_.empty() && past_.back().first > step) return;  // older than what is kept: late
+  if (!past_.empty() && past_.back().first == step) past_.pop_back();  // a step replied again
   past_.emplace_back(step, tokens);
   // Later requests ask for steps >= step + 1 - k: keep the newest entry at or before that.
   const int64_t oldest_needed = int64_t(step) + 1 - k_;

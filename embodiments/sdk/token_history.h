@@ -18,7 +18,7 @@ class TokenHistory {
  public:
   explicit TokenHistory(int k);  // throws core::ConfigError for k < 1
   // The tokens replied to the observation of `step` (steps arrive in increasing order).
-  void Add(uint32_t step, const msg::Tokens& tokens);
+  void Add(uint32_t step, const msg::Tokens& tokens);  // an older step than the last is ignored
   // The history for a request at `step`: the newest tokens of a step <= step - k, or none.
   std::optional<msg::Tokens> For(uint32_t step) const;
   void Reset() { past_.clear(); }

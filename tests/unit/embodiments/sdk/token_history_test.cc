@@ -36,6 +36,10 @@ TEST(TokenHistoryTest, MissingRepliesFallBackToTheNewestOlderOne) {
   EXPECT_EQ(*h.For(5), T(10));  // 3 is wanted; 0 is the newest at or before it
   EXPECT_EQ(*h.For(6), T(14));
   EXPECT_EQ(*h.For(9), T(14));
+  h.Add(2, T(12));  // late, older than step 4: ignored
+  EXPECT_EQ(*h.For(6), T(14));
+  h.Add(4, T(24));  // step 4 replied again: the newer reply counts
+  EXPECT_EQ(*h.For(6), T(24));
   h.Reset();
   EXPECT_FALSE(h.For(9));
 }
