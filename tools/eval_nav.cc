@@ -89,6 +89,7 @@ void RegisterEval(CLI::App& app) {
   SetAction(sub, [o] { return Run(*o); });
   RegisterEvalArm(eval);
   RegisterEvalOffline(eval);
+  RegisterEvalOpenLoop(eval);
   RegisterEvalLive(eval);
 }
 

@@ -20,6 +20,7 @@ void RegisterDatagenArm(CLI::App* datagen);
 void RegisterEval(CLI::App& app);
 void RegisterEvalArm(CLI::App* eval);
 void RegisterEvalOffline(CLI::App* eval);
+void RegisterEvalOpenLoop(CLI::App* eval);
 void RegisterEvalLive(CLI::App* eval);
 void RegisterTrainLam(CLI::App& app);
 void RegisterTrainPolicy(CLI::App* train);

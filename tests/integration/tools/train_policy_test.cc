@@ -1,6 +1,7 @@
 // The policy verbs end to end as a user runs them, at toy size: `features`, `train policy`,
-// `train decoder`, `train bc` into models folders that `eval offline` runs; resume, no silent
-// overwrite, and clear refusals for a cache from another backbone and for unlabelled data.
+// `train decoder`, `train bc` into models folders that `eval offline` and `eval open-loop` run;
+// resume, no silent overwrite, and clear refusals for a cache from another backbone and for
+// unlabelled data.
 
 #include <unistd.h>
 
@@ -133,6 +134,16 @@ TEST_F(TrainPolicyTest, PolicyAndDecoderMakeAModelsFolderThatEvalOfflineRuns) {
                                          "--workers",
                                          "2",
                                          "--per-task"};
+  // The serving path on the recorded steps: a row per action dimension.
+  ASSERT_EQ(Run({"eval", "open-loop", "--models", m, "--embodiment", "arm7", "--data", Data(),
+                 "--demos", "1"}),
+            0)
+      << ReadFile(last_log_);
+  EXPECT_NE(ReadFile(last_log_).find("| gripper | "), std::string::npos) << ReadFile(last_log_);
+  EXPECT_NE(Run({"eval", "open-loop", "--models", m, "--embodiment", "arm7", "--data", Data(),
+                 "--demos", "0"}),
+            0);
+  EXPECT_NE(ReadFile(last_log_).find("--demos"), std::string::npos) << ReadFile(last_log_);
   ASSERT_EQ(Run(eval), 0) << ReadFile(last_log_);
   const std::string table = ReadFile(last_log_);
   EXPECT_NE(table.find("| arm7 | spatial | 2 |"), std::string::npos) << table;
