@@ -22,8 +22,8 @@
 #include "policy_server/model_host.h"
 #include "tools/episode_videos.h"
 #include "tools/eval_episodes.h"
+#include "tools/host_reply.h"
 #include "tools/verbs.h"
-#include "transport/fp16.h"
 
 namespace anyact::tools {
 namespace {
@@ -42,13 +42,6 @@ struct EvalOfflineOptions {
   std::string render;  // a video per episode into this folder
   bool per_task = false;
 };
-
-// The Observation the runner sends for this step (its Send, without the clock and request ids).
-// The server publishes embeddings as fp16 (msg::Precision::kFp16); the client decodes what the
-// wire carried, so round them as the transport does.
-void ThroughHalf(std::vector<float>* values) {
-  for (float& v : *values) v = msg::HalfToFloat(msg::FloatToHalf(v));
-}
 
 class OfflineEpisodes {
  public:
@@ -84,19 +77,10 @@ class OfflineEpisodes {
       const std::optional<msg::Tokens> history = past.For(step);
       video.Frame(id, episode.task, episode.trial, obs);
       const msg::Observation request = sdk::MakeRequest(spec_.id, id, step, obs, history);
-      policy_server::HostReply reply = std::move(host_->Run({&request}).front());
-      if (!reply.ok) throw core::RuntimeError("the model host rejected a request: " + reply.error);
-      ThroughHalf(&reply.action_embeddings);
-      ThroughHalf(&reply.visual_embeddings);
-      sdk::LatentReply latent;
-      latent.tokens = reply.tokens;
-      latent.embed_dim = host_->embed_dim();
-      latent.num_visual = host_->num_visual();
-      latent.action_embeddings = reply.action_embeddings;
-      latent.visual_embeddings = reply.visual_embeddings;
-      latent.proprio = obs.proprio;
-      ensembler.Add(step, decoder_->Decode(latent));
-      past.Add(step, reply.tokens);
+      WireReply reply;
+      RunThroughHost(*host_, request, obs.proprio, &reply);
+      ensembler.Add(step, decoder_->Decode(reply.latent));
+      past.Add(step, reply.host.tokens);
       const std::optional<std::vector<float>> action = ensembler.ActionAt(step);
       if (action)
         env_->Apply(*action);

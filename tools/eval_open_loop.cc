@@ -19,8 +19,8 @@
 #include "learning/decoders/torch_decoder.h"
 #include "learning/policy/model_folder.h"
 #include "policy_server/model_host.h"
+#include "tools/host_reply.h"
 #include "tools/verbs.h"
-#include "transport/fp16.h"
 
 namespace anyact::tools {
 namespace {
@@ -31,10 +31,6 @@ struct OpenLoopOptions {
   std::string models = "models/default", embodiment, data;
   int first = 0, demos = 20;
 };
-
-void ThroughHalf(std::vector<float>* values) {
-  for (float& v : *values) v = msg::HalfToFloat(msg::FloatToHalf(v));
-}
 
 int RunOpenLoop(const OpenLoopOptions& o) {
   const sdk::EmbodimentSpec spec = sdk::LoadEmbodimentSpec(o.embodiment);
@@ -67,19 +63,10 @@ int RunOpenLoop(const OpenLoopOptions& o) {
                          d.proprio.begin() + (t + 1) * d.proprio_dim);
       const msg::Observation request =
           sdk::MakeRequest(spec.id, uint64_t(i) + 1, uint32_t(t), obs, past.For(uint32_t(t)));
-      policy_server::HostReply reply = std::move(host->Run({&request}).front());
-      if (!reply.ok) throw core::RuntimeError("the model host rejected a request: " + reply.error);
-      ThroughHalf(&reply.action_embeddings);
-      ThroughHalf(&reply.visual_embeddings);
-      past.Add(uint32_t(t), reply.tokens);
-      sdk::LatentReply latent;
-      latent.tokens = reply.tokens;
-      latent.embed_dim = host->embed_dim();
-      latent.num_visual = host->num_visual();
-      latent.action_embeddings = reply.action_embeddings;
-      latent.visual_embeddings = reply.visual_embeddings;
-      latent.proprio = obs.proprio;
-      const sdk::ActionChunk chunk = decoder->Decode(latent);
+      WireReply reply;
+      RunThroughHost(*host, request, obs.proprio, &reply);
+      past.Add(uint32_t(t), reply.host.tokens);
+      const sdk::ActionChunk chunk = decoder->Decode(reply.latent);
       for (size_t a = 0; a < dims; ++a) {
         const double y = chunk.values[a], x = d.actions[size_t(t) * dims + a];
         err[a] += spec.discrete() ? double(std::lround(y) != std::lround(x)) : std::abs(y - x);
