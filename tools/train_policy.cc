@@ -58,6 +58,13 @@ int Run(const TrainPolicyOptions& o) {
   if (!fs::exists(lam_backbone))
     throw core::ConfigError("train policy", o.backbone.empty() ? "--lam" : "--backbone",
                             o.backbone.empty() ? o.lam : o.backbone, "has no backbone.pt");
+  // Clients derive the history's k from window_s and the robot's rate, a navigation step counting
+  // as 1 s (EmbodimentSpec::FrameInterval); labels made at another navigation rate would not match.
+  const learning::lam::FramePairParams pairs = learning::lam::ReadPairParams(o.lam);
+  if (pairs.discrete_rate_hz != 1.0)
+    throw core::ConfigError(o.lam + "/train_config.yaml", "nav_rate_hz",
+                            std::to_string(pairs.discrete_rate_hz),
+                            "clients take a navigation step as 1 s; label with a LAM at rate 1");
   const bool resuming = PrepareOut("train policy", dir, o.loop.resume, o.loop.force);
   learning::lam::UseThreadsFor(learning::lam::ComputePhase::kTransformer, o.loop.threads);
   torch::manual_seed(o.loop.seed);
@@ -144,7 +151,7 @@ int Run(const TrainPolicyOptions& o) {
   }
   m.trained = true;
   m.seed = o.loop.seed;
-  m.history_window_s = learning::lam::ReadPairParams(o.lam).window_s;  // what the labels used
+  m.history_window_s = pairs.window_s;  // what the labels used
   m.version = "policy-s" + std::to_string(o.loop.seed) + "-" + std::to_string(loop.step());
   m.note = "trained by `anyact train policy` (policy.yaml); decoders by `anyact train decoder`";
   pol::WriteManifest(m);
