@@ -49,7 +49,7 @@ anyact_test(planar_nav_unit_test
   SOURCES unit/sim_clients/planar_nav/metrics_test.cc unit/sim_clients/planar_nav/world_test.cc
           unit/sim_clients/planar_nav/geodesic_test.cc
           unit/sim_clients/planar_nav/episodes_test.cc unit/sim_clients/planar_nav/instructions_test.cc
-          unit/sim_clients/planar_nav/walkers_test.cc
+          unit/sim_clients/planar_nav/walkers_test.cc unit/sim_clients/planar_nav/pursuit_expert_test.cc
   LIBS anyact_planar_nav
   LABELS unit)
 

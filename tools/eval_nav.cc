@@ -64,12 +64,12 @@ int Run(const EvalNavOptions& o) {
     }
   }
   for (const nav::ActionMix& x : mixes) {
-    const double n = std::max<long>(1, x.actions()), e = std::max(1, x.episodes);
+    const double acts = std::max<long>(1, x.actions()), e = std::max(1, x.episodes);
     std::printf(
         "\nexpert actions (VLN-CE protocol): forward %.1f%%, left %.1f%%, right %.1f%%, stop "
         "%.1f%%; episodes with a turn-forward-opposite-turn zigzag %.1f%%, with a blocked or "
         "deflected forward step %.1f%% (%ld steps)\n",
-        100 * x.forward / n, 100 * x.left / n, 100 * x.right / n, 100 * x.stop / n,
+        100 * x.forward / acts, 100 * x.left / acts, 100 * x.right / acts, 100 * x.stop / acts,
         100 * x.zigzag_episodes / e, 100 * x.blocked_episodes / e, x.blocked);
   }
   return 0;

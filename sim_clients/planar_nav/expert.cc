@@ -18,20 +18,19 @@ bool InSight(const World& world, Vec2 a, Vec2 b, double margin) {
   return true;
 }
 
-// The farthest plan point from `next` on, within the lookahead along the path, in sight.
+}  // namespace
+
 size_t SightTarget(const World& world, const std::vector<Vec2>& plan, size_t next, Vec2 from,
-                   const ExpertParams& p) {
+                   double lookahead, double sight_margin) {
   size_t best = next;
   double along = Distance(from, plan[next]);
   for (size_t k = next + 1; k < plan.size(); ++k) {
     along += Distance(plan[k - 1], plan[k]);
-    if (along > p.lookahead || !InSight(world, from, plan[k], p.sight_margin)) break;
+    if (along > lookahead || !InSight(world, from, plan[k], sight_margin)) break;
     best = k;
   }
   return best;
 }
-
-}  // namespace
 
 Action ActionTowards(const Pose& pose, Vec2 target, const WorldParams& world,
                      double turn_threshold) {
@@ -58,7 +57,8 @@ Rollout RunExpert(World* world, const GeodesicField& field, const ExpertParams& 
     }
     Action a = Action::kStop;
     if (plan.size() >= 2 && Distance(pose.position, field.goal()) > params.stop_distance) {
-      const size_t target = SightTarget(*world, plan, next, pose.position, params);
+      const size_t target =
+          SightTarget(*world, plan, next, pose.position, params.lookahead, params.sight_margin);
       a = ActionTowards(pose, plan[target], world->params(), params.turn_threshold);
     }
     const bool blocked = world->Step(a);

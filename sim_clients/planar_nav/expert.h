@@ -23,6 +23,11 @@ struct ExpertParams {
   double turn_threshold = 1.0;    // turn steps of heading error before it turns
 };
 
+// The farthest point of `plan` from index `next` on, within `lookahead` metres along the path,
+// that the agent at `from` sees with `sight_margin` to spare beyond its radius.
+size_t SightTarget(const World& world, const std::vector<Vec2>& plan, size_t next, Vec2 from,
+                   double lookahead, double sight_margin);
+
 // The action that turns towards, or moves to, target: a turn once the heading error passes
 // `turn_threshold` turn steps (0.5: the nearest heading a turn can reach).
 Action ActionTowards(const Pose& pose, Vec2 target, const WorldParams& world,

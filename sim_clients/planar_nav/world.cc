@@ -1,5 +1,7 @@
 #include "sim_clients/planar_nav/world.h"
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include <box2d/box2d.h>
@@ -130,6 +132,25 @@ bool World::Step(Action action) {
   const b2Vec2 end = agent_->GetPosition();
   const double moved = b2Distance(start, end);
   return moved < params_.forward_step * 0.98;
+}
+
+bool World::Drive(double linear, double angular, double seconds) {
+  const int substeps = std::max(1, static_cast<int>(std::lround(seconds / kSubstepSeconds)));
+  const double dt = seconds / substeps;
+  const b2Vec2 start = agent_->GetPosition();
+  for (int i = 0; i < substeps; ++i) {
+    yaw_ = std::remainder(yaw_ + angular * dt, 2 * std::numbers::pi);
+    const Vec2 dir = FromAngle(yaw_);
+    agent_->SetLinearVelocity(
+        b2Vec2(static_cast<float>(dir.x * linear), static_cast<float>(dir.y * linear)));
+    world_->Step(static_cast<float>(dt), 8, 3);
+  }
+  agent_->SetLinearVelocity(b2Vec2(0, 0));
+  const double wanted = std::abs(linear) * seconds;
+  // The straight distance of a turning move is shorter than its arc; compare with the chord.
+  const double turned = std::abs(angular) * seconds;
+  const double chord = turned > 1e-6 ? wanted * std::sin(turned / 2) / (turned / 2) : wanted;
+  return wanted > 1e-6 && b2Distance(start, agent_->GetPosition()) < chord * 0.98;
 }
 
 Pose World::pose() const {

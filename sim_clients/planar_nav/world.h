@@ -47,6 +47,10 @@ class World {
   void Reset(const Pose& start);
   // Applies one action; returns true when a forward move was blocked or deflected.
   bool Step(Action action);
+  // A velocity-commanded base's move instead of VLN-CE's actions: `seconds` at `linear` m/s
+  // along the heading while turning at `angular` rad/s, in substeps of the physics, sliding
+  // along what it touches. Returns true when it covered less than 98% of linear x seconds.
+  bool Drive(double linear, double angular, double seconds);
   Pose pose() const;
   const FloorPlan& plan() const { return plan_; }
   const WorldParams& params() const { return params_; }

@@ -6,6 +6,7 @@
 
 #include "sim_clients/planar_nav/expert.h"
 #include "sim_clients/planar_nav/metrics.h"
+#include "tests/support/free_point.h"
 
 namespace anyact::sim::nav {
 namespace {
@@ -17,18 +18,6 @@ double PolylineLength(const std::vector<Vec2>& p) {
 }
 
 // A free point in a random room, away from walls.
-Vec2 FreePoint(const World& world, std::mt19937_64& rng) {
-  const FloorPlan& plan = world.plan();
-  for (;;) {
-    const Room& r =
-        plan.rooms[std::uniform_int_distribution<size_t>(0, plan.rooms.size() - 1)(rng)];
-    const Vec2 p{
-        std::uniform_real_distribution<double>(r.bounds.min.x + 0.4, r.bounds.max.x - 0.4)(rng),
-        std::uniform_real_distribution<double>(r.bounds.min.y + 0.4, r.bounds.max.y - 0.4)(rng)};
-    if (world.IsFree(p, 0.1)) return p;
-  }
-}
-
 TEST(GeodesicTest, StraightLineOfSightIsEuclidean) {
   const FloorPlan plan = GenerateFloorPlan(3);
   NavGraph graph(plan);
