@@ -59,6 +59,12 @@ class Environment {
   virtual EpisodeOutcome Outcome() const = 0;
   // A hash of the simulator's exact state, for determinism checks.
   virtual uint64_t StateHash() const = 0;
+  // The privileged expert's next action for the current state, in the robot's action space, to
+  // record demos with (`anyact datagen robot`). False where the binding has no expert.
+  virtual bool ExpertAction(std::vector<float>* action) {
+    (void)action;
+    return false;
+  }
 };
 
 }  // namespace anyact::sim

@@ -92,7 +92,7 @@ sdk::EpisodeRecorder MakeRecorder(const ClientOptions& o, const sdk::EmbodimentS
   ro.model = learning::policy::ReadManifest(o.models).version + " (" + o.models + ")";
   ro.force = o.force;
   ro.attributes = {{"clock", o.clock}, {"max_steps", std::to_string(o.set.max_steps)}};
-  if (spec.discrete()) {
+  if (spec.navigates()) {
     ro.attributes["nav_episodes"] = o.set.episodes;
     ro.attributes["nav_scale"] = std::to_string(o.set.nav_scale);
     ro.attributes["oracle_stop"] = o.set.oracle_stop ? "true" : "false";
@@ -110,17 +110,17 @@ int RunClient(const ClientOptions& o) {
   // Another robot of the same kind is another key on the wire; it shares the decoder.
   if (o.instance > 0)
     spec.id = msg::EmbodimentIdFromName(spec.name + "#" + std::to_string(o.instance));
-  if (spec.discrete() && !o.set.suite.empty())
+  if (spec.navigates() && !o.set.suite.empty())
     throw core::ConfigError("command line", "--suite", o.set.suite,
                             spec.name + " navigates: give --nav SPLIT instead");
-  if (!spec.discrete() && !o.set.nav.empty())
+  if (!spec.navigates() && !o.set.nav.empty())
     throw core::ConfigError("command line", "--nav", o.set.nav,
-                            spec.name + " is an arm: give --suite instead");
+                            spec.name + " runs tasks, not a split: give --suite instead");
   if (o.deadline_ms < 1)
     throw core::ConfigError("command line", "--deadline-ms", std::to_string(o.deadline_ms),
                             "must be at least 1");
   const sdk::ClockMode clock = sdk::ParseClockMode(o.clock);
-  embodiments::RobotOptions ro{.suite = spec.discrete() ? o.set.nav : o.set.suite,
+  embodiments::RobotOptions ro{.suite = spec.navigates() ? o.set.nav : o.set.suite,
                                .nav_episodes = o.set.episodes,
                                .nav_scale = o.set.nav_scale,
                                .max_steps = o.set.max_steps,
@@ -130,9 +130,10 @@ int RunClient(const ClientOptions& o) {
       embodiments::EpisodeList(spec, *env, o.set.tasks, o.set.trials);
   // One BLAS thread: the decoder is small, and its results then do not depend on the core count.
   learning::lam::UseThreadsFor(learning::lam::ComputePhase::kTransformer, 1);
-  auto decoder = learning::decoders::LoadTorchDecoder(o.models, spec);
+  auto decoder =
+      embodiments::BindDecoder(spec, learning::decoders::LoadTorchDecoder(o.models, spec));
   const std::string suite =
-      !ro.suite.empty() ? ro.suite : (spec.discrete() ? "val_unseen" : "spatial");
+      !ro.suite.empty() ? ro.suite : (spec.navigates() ? "val_unseen" : "spatial");
   std::optional<sdk::EpisodeRecorder> recorder;
   if (!o.record.empty() || o.force) recorder = MakeRecorder(o, spec, suite);
   auto participant = transport::Participant::Create(ToConfig(o.dds, "anyact-" + spec.name));

@@ -11,6 +11,7 @@
 #include "core/progress.h"
 #include "sim_clients/planar_nav/episode_io.h"
 #include "sim_clients/planar_nav/instructions.h"
+#include "tools/datagen_robot.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
@@ -91,6 +92,7 @@ void RegisterDatagen(CLI::App& app) {
   SetAction(sub, [o] { return Run(*o); });
   RegisterDatagenNav(datagen);
   RegisterDatagenArm(datagen);
+  RegisterDatagenRobot(datagen);
 }
 
 }  // namespace anyact::tools

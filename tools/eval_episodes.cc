@@ -47,9 +47,10 @@ void AddEvalSetOptions(CLI::App* sub, EvalSetOptions* o) {
 std::string SuiteFor(const sdk::EmbodimentSpec& spec, const EvalSetOptions& o) {
   switch (spec.kind) {
     case sdk::EmbodimentKind::kArm:
+    case sdk::EmbodimentKind::kOther:
       if (o.suite.empty())
         throw core::ConfigError("command line", "--suite", "",
-                                spec.name + " is an arm: give --suite");
+                                spec.name + " runs tasks: give --suite");
       return o.suite;
     case sdk::EmbodimentKind::kNavigation:
       if (o.nav.empty())
@@ -66,7 +67,7 @@ std::string SuiteFor(const sdk::EmbodimentSpec& spec, const EvalSetOptions& o) {
 void CheckSuitesUsed(const std::vector<sdk::EmbodimentSpec>& specs, const EvalSetOptions& o) {
   bool arm = false, nav = false;
   for (const sdk::EmbodimentSpec& s : specs) {
-    arm |= s.kind == sdk::EmbodimentKind::kArm;
+    arm |= s.kind == sdk::EmbodimentKind::kArm || s.kind == sdk::EmbodimentKind::kOther;
     nav |= s.kind == sdk::EmbodimentKind::kNavigation;
   }
   if (!o.suite.empty() && !arm)

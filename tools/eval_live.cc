@@ -66,7 +66,7 @@ void WriteLaunchFile(const std::string& path, const EvalLiveOptions& o,
   std::string tasks;
   for (int t : s.tasks) tasks += (tasks.empty() ? "" : ",") + std::to_string(t);
   for (const sdk::EmbodimentSpec& spec : specs) {
-    const bool nav = spec.discrete();
+    const bool nav = spec.navigates();
     f << "  - {name: " << spec.name << ", verb: client, args: [--embodiment, " << spec.name
       << (nav ? ", --nav, " : ", --suite, ") << Quoted(SuiteFor(spec, s)) << ", --trials, '"
       << s.trials << "', --max-steps, '" << s.max_steps << "', --models, " << Quoted(s.models)

@@ -52,7 +52,8 @@ class OfflineEpisodes {
                                                 .nav_scale = o.set.nav_scale,
                                                 .max_steps = o.set.max_steps,
                                                 .oracle_stop = o.set.oracle_stop});
-    decoder_ = learning::decoders::LoadTorchDecoder(o.set.models, spec_);
+    decoder_ =
+        embodiments::BindDecoder(spec_, learning::decoders::LoadTorchDecoder(o.set.models, spec_));
     history_k_ = spec_.FrameInterval(learning::policy::ReadManifest(o.set.models).history_window_s);
     host_ = policy_server::ModelHost::Load(o.set.models, {.temperature = o.set.temperature,
                                                           .top_p = o.set.top_p,

@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/progress.h"
+#include "embodiments/robots.h"
 #include "embodiments/sdk/embodiment_spec.h"
 #include "embodiments/sdk/runner.h"
 #include "embodiments/sdk/token_history.h"
@@ -38,7 +39,8 @@ int RunOpenLoop(const OpenLoopOptions& o) {
     throw core::ConfigError("eval open-loop", o.first < 0 ? "--first" : "--demos",
                             std::to_string(o.first < 0 ? o.first : o.demos), "out of range");
   auto host = policy_server::ModelHost::Load(o.models, {.temperature = 0, .threads = 1});
-  auto decoder = learning::decoders::LoadTorchDecoder(o.models, spec);
+  auto decoder =
+      embodiments::BindDecoder(spec, learning::decoders::LoadTorchDecoder(o.models, spec));
   const int k = spec.FrameInterval(learning::policy::ReadManifest(o.models).history_window_s);
   const learning::DatasetReader reader = learning::DatasetReader::Open(o.data);
   const int last = std::min(reader.size(), o.first + o.demos);

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "tools/new_robot.h"
 #include "tools/verbs.h"
 
 int main(int argc, char** argv) {
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   anyact::tools::RegisterModels(app);
   anyact::tools::RegisterLaunch(app);
   anyact::tools::RegisterTop(app);
+  anyact::tools::RegisterNew(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

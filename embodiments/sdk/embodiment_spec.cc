@@ -111,10 +111,10 @@ class SpecReader {
 
 EmbodimentKind ParseKind(const SpecReader& r, const std::string& name) {
   constexpr EmbodimentKind kKinds[] = {EmbodimentKind::kArm, EmbodimentKind::kNavigation,
-                                       EmbodimentKind::kVideoOnly};
+                                       EmbodimentKind::kVideoOnly, EmbodimentKind::kOther};
   for (EmbodimentKind kind : kKinds)
     if (KindName(kind) == name) return kind;
-  r.Fail("kind", name, "unknown kind; known: arm, navigation, video_only");
+  r.Fail("kind", name, "unknown kind; known: arm, navigation, video_only, other");
 }
 
 void ReadDimensions(const SpecReader& r, const YAML::Node& space, EmbodimentSpec& s) {
@@ -149,11 +149,12 @@ void ReadActionSpace(const SpecReader& r, const YAML::Node& space, EmbodimentSpe
              {"type", "dimensions", "chunk_size", "actions", "forward_step_m", "turn_deg"});
   s.action_type = r.Get<std::string>(space, path, "type");
   const std::set<std::string> types = {"delta_pose", "delta_position_yaw", "joint_delta",
-                                       "discrete"};
+                                       "velocity", "continuous", "discrete"};
   if (!types.contains(s.action_type))
     r.Fail("action_space.type", s.action_type, "unknown type; known: " + JoinNames(types));
-  if ((s.action_type == "discrete") != s.discrete())
-    r.Fail("action_space.type", s.action_type, "must be discrete exactly for kind navigation");
+  // Discrete ids are VLN-CE's actions, which only navigation episodes score.
+  if (s.discrete() && !s.navigates())
+    r.Fail("action_space.type", s.action_type, "discrete actions need kind navigation");
   ReadDimensions(r, space, s);
   s.chunk_size = r.Integer(space, path, "chunk_size", 1);
   s.sim.forward_step_m = r.Number(space, path, "forward_step_m", true, 0.0);
@@ -199,7 +200,7 @@ void ReadCamera(const SpecReader& r, const YAML::Node& node, CameraSpec& c) {
 int EmbodimentSpec::FrameInterval(double window_s) const {
   if (!(window_s > 0) || !std::isfinite(window_s))
     throw core::ConfigError(name, "window_s", std::to_string(window_s), "must be > 0");
-  // As the LAM's ClockForEmbodiment: a navigation step has no wall clock and counts as 1 s.
+  // As the LAM's ClockForEmbodiment: a discrete step has no wall clock and counts as 1 s.
   const double rate = discrete() ? 1.0 : control_rate_hz;
   return std::max(1, static_cast<int>(std::lround(rate * window_s)));
 }
@@ -212,6 +213,8 @@ std::string KindName(EmbodimentKind kind) {
       return "navigation";
     case EmbodimentKind::kVideoOnly:
       return "video_only";
+    case EmbodimentKind::kOther:
+      return "other";
   }
   return "";
 }

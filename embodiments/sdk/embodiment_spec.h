@@ -12,7 +12,10 @@
 
 namespace anyact::embodiments::sdk {
 
-enum class EmbodimentKind { kArm, kNavigation, kVideoOnly };
+// What a robot is, which decides its episodes: arm suites (tasks x initial states), navigation
+// splits (episodes scored by VLN-CE's metrics), video only (nothing to run), or other (a robot of
+// its own binding, with tasks x trials as arms have).
+enum class EmbodimentKind { kArm, kNavigation, kVideoOnly, kOther };
 
 // One dimension of the action space: its name, unit and the range of its command value.
 struct ActionDimension {
@@ -45,7 +48,9 @@ struct EmbodimentSpec {
   std::string name;
   uint32_t id = 0;  // on the wire: msg::EmbodimentIdFromName(name), never 0
   EmbodimentKind kind = EmbodimentKind::kArm;
-  std::string action_type;  // "delta_pose", "delta_position_yaw", "joint_delta", "discrete"
+  // "delta_pose", "delta_position_yaw", "joint_delta", "velocity", "continuous" (any other
+  // continuous command) or "discrete"
+  std::string action_type;
   std::vector<ActionDimension> actions;
   std::vector<std::string> discrete_actions;  // navigation: names of ids 0..n-1
   int chunk_size = 1;                         // actions the decoder predicts per reply
@@ -59,9 +64,12 @@ struct EmbodimentSpec {
   bool actions_recorded = true;  // false: its demos are videos without usable actions
   SimulatorSpec sim;
   int action_dim() const { return static_cast<int>(actions.size()); }
-  bool discrete() const { return kind == EmbodimentKind::kNavigation; }
+  // One action id per step (navigation's STOP/FORWARD/TURN), not continuous values.
+  bool discrete() const { return action_type == "discrete"; }
+  // Runs navigation episodes (a split, `--nav`), whatever its action space.
+  bool navigates() const { return kind == EmbodimentKind::kNavigation; }
   // The LAM's frame interval for this robot: about one second of its frames, at least 1 (as
-  // learning/lam/frame_pairs.cc: a navigation step counts as 1 s, so 1 at the default window).
+  // learning/lam/frame_pairs.cc: a discrete step counts as 1 s, so 1 at the default window).
   int FrameInterval(double window_s = 1.0) const;
 };
 

@@ -24,12 +24,12 @@ constexpr float kNoAction = -1;     // a navigation hold: no id was executed
 
 // Claims `path` for this recorder: created here, or replaced with `force`. O_EXCL makes the
 // refusal atomic, so two clients given the same file cannot both write it.
-void Claim(const std::string& path, bool force) {
+void Claim(const std::string& path, bool force, const std::string& key) {
   if (force && std::filesystem::is_directory(path))
-    throw core::ConfigError("command line", "--record", path, "is a folder, not a file");
+    throw core::ConfigError("command line", key, path, "is a folder, not a file");
   const int fd = ::open(path.c_str(), O_CREAT | O_WRONLY | (force ? O_TRUNC : O_EXCL), 0644);
   if (fd < 0 && errno == EEXIST)
-    throw core::ConfigError("command line", "--record", path, "exists; give --force to replace it");
+    throw core::ConfigError("command line", key, path, "exists; give --force to replace it");
   if (fd < 0) throw core::RuntimeError(path + ": cannot create: " + std::strerror(errno));
   ::close(fd);
 }
@@ -77,7 +77,7 @@ struct EpisodeRecorder::State {
     demo.width = spec.camera.width;
     demo.proprio_dim = spec.proprio_dim;
     demo.action_dim = spec.action_dim();
-    demo.latent.num_tokens = kNumLatentTokens;
+    demo.latent.num_tokens = options.latent ? kNumLatentTokens : 0;
     demo.latent.num_codes = msg::kNumCodes;
     demo.latent.k = spec.FrameInterval();
     demo.latent.model = "policy " + options.model;
@@ -106,11 +106,11 @@ EpisodeRecorder::~EpisodeRecorder() {
 
 EpisodeRecorder EpisodeRecorder::Create(const std::string& path, const EmbodimentSpec& spec,
                                         const RecorderOptions& options) {
-  if (path.empty()) throw core::ConfigError("command line", "--record", path, "names a file");
+  if (path.empty()) throw core::ConfigError("command line", options.key, path, "names a file");
   if (spec.kind == EmbodimentKind::kVideoOnly)
     throw core::ConfigError("command line", "--embodiment", spec.name,
                             "is video only: it runs no episodes to record");
-  Claim(path, options.force);
+  Claim(path, options.force, options.key);
   std::map<std::string, std::string> file = options.file_attributes;
   file["embodiment"] = spec.name;  // one robot per file, by construction
   file["suite"] = options.suite;
@@ -155,8 +155,10 @@ void EpisodeRecorder::Step(const EpisodeReport& r, const StepRecord& step) {
     for (int i = 0; i < kNumLatentTokens; ++i) s.tokens[i] = (*step.tokens)[i];
     s.replies.push_back(d.num_steps);
   }
-  d.latent.tokens.insert(d.latent.tokens.end(), s.tokens.begin(), s.tokens.end());
-  d.latent.history.insert(d.latent.history.end(), s.history.begin(), s.history.end());
+  if (s.options.latent) {
+    d.latent.tokens.insert(d.latent.tokens.end(), s.tokens.begin(), s.tokens.end());
+    d.latent.history.insert(d.latent.history.end(), s.history.begin(), s.history.end());
+  }
   if (step.held) s.held.push_back(d.num_steps);
   ++d.num_steps;
 }
@@ -188,6 +190,12 @@ bool EpisodeRecorder::End(const EpisodeReport& r) {
   s.writer.Write(d);
   d = learning::Demo{};  // frames can be large: free them before the next episode
   return true;
+}
+
+void EpisodeRecorder::Discard() {
+  ANYACT_CHECK(state_ != nullptr);  // not after Close()
+  state_->open = false;
+  state_->demo = learning::Demo{};
 }
 
 int EpisodeRecorder::demos() const { return state_ ? state_->writer.size() : 0; }

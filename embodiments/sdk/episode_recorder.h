@@ -45,6 +45,8 @@ struct RecorderOptions {
   std::string suite;   // attribute "suite": the arm suite or navigation split
   std::string model;   // the policy that produced the tokens (latent/model is "policy " + model)
   bool force = false;  // replace an existing file; without it an existing file is refused
+  bool latent = true;  // false: no latent group (an expert's demos, to be labelled by `label`)
+  std::string key = "--record";  // the option that named the file, for errors
   std::map<std::string, std::string> attributes;       // added to every demo (clock, max_steps)
   std::map<std::string, std::string> file_attributes;  // on data (generator, command)
 };
@@ -66,6 +68,8 @@ class EpisodeRecorder {
   // The episode ended (its report has the outcome and final hash): writes its demo and flushes.
   // An episode without steps writes nothing. Returns whether a demo was written.
   bool End(const EpisodeReport& episode);
+  // Drops the episode being recorded without writing it (an expert's failed episode).
+  void Discard();
   int demos() const;  // written so far
   void Close();
 

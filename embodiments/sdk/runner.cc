@@ -28,6 +28,8 @@ msg::EmbodimentKind WireKind(EmbodimentKind k) {
       return msg::EmbodimentKind::kNavigation;
     case EmbodimentKind::kVideoOnly:
       return msg::EmbodimentKind::kHand;
+    case EmbodimentKind::kOther:
+      return msg::EmbodimentKind::kOther;
   }
   return msg::EmbodimentKind::kOther;
 }

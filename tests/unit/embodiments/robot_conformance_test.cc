@@ -157,6 +157,18 @@ TEST_P(RobotConformanceTest, HoldDoesNotMoveTheRobot) {
     }
     return;
   }
+  if (spec_.kind != EmbodimentKind::kArm) {
+    // Any other continuous robot: holds apply an action of the spec's size (or none) and leave
+    // the simulator's state exactly as it was.
+    env_->Apply(mid);
+    const uint64_t before = env_->StateHash();
+    for (int i = 0; i < 3; ++i) {
+      const sim::StepResult r = env_->Hold();
+      EXPECT_TRUE(r.applied.empty() || r.applied.size() == size_t(spec_.action_dim()));
+      EXPECT_EQ(env_->StateHash(), before) << "hold " << i;
+    }
+    return;
+  }
   // Arms: the gripper site (proprio 0..2) stays within 1 mm, the gripper command is kept.
   ASSERT_GE(spec_.proprio_dim, 3);
   env_->Apply(mid);
@@ -193,7 +205,8 @@ std::string DecoderFolder(const EmbodimentSpec& spec) {
 
 TEST_P(RobotConformanceTest, TheDecoderReturnsChunksInsideTheSpecsRanges) {
   const std::string models = DecoderFolder(spec_);
-  auto decoder = learning::decoders::LoadTorchDecoder(models, spec_);
+  // As a client runs it: the learned head, then the robot's own adapt_chunk.
+  auto decoder = BindDecoder(spec_, learning::decoders::LoadTorchDecoder(models, spec_));
   fs::remove_all(models);
   std::mt19937 rng(5);
   std::normal_distribution<float> normal;

@@ -1,0 +1,105 @@
+// The new-robot path from the outside, through the anyact binary: `anyact new robot` copies the
+// template and registers it; `anyact datagen robot` records a robot's expert demos. Both refuse a
+// mistake before writing anything.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "embodiments/sdk/embodiment_spec.h"
+#include "learning/datasets/hdf5_dataset.h"
+#include "tests/support/anyact_runs.h"
+
+namespace anyact {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ReadFile;
+using testing::RunAnyact;
+
+class NewRobotTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = ::testing::TempDir() + "new_robot_" + std::to_string(getpid());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    // A copy of the embodiments folder: the template and the registration list.
+    fs::copy(embodiments::sdk::EmbodimentsDir(), dir_ + "/embodiments", fs::copy_options::recursive);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  int Run(const std::vector<std::string>& args) { return RunAnyact(args, log_ = dir_ + "/log"); }
+  std::string dir_, log_;
+};
+
+TEST_F(NewRobotTest, CopiesTheTemplateRenamedAndRegistersIt) {
+  const std::string emb = dir_ + "/embodiments";
+  ASSERT_EQ(Run({"new", "robot", "rover", "--dir", emb}), 0) << ReadFile(log_);
+  // Every template file, with the template's names replaced.
+  for (const char* f : {"spec.yaml", "binding.cc", "CMakeLists.txt", "README.md"})
+    EXPECT_TRUE(fs::is_regular_file(emb + "/rover/" + f)) << f;
+  const std::string binding = ReadFile(emb + "/rover/binding.cc");
+  EXPECT_NE(binding.find("ANYACT_ROBOT_BINDING(rover)"), std::string::npos);
+  EXPECT_NE(binding.find("namespace anyact::embodiments::rover {"), std::string::npos);
+  EXPECT_EQ(binding.find("template_robot"), std::string::npos);
+  EXPECT_NE(ReadFile(emb + "/rover/CMakeLists.txt").find("add_library(anyact_robot_rover"),
+            std::string::npos);
+  EXPECT_EQ(embodiments::sdk::LoadEmbodimentSpecFile(emb + "/rover/spec.yaml").name, "rover");
+  // One registration line, after the others.
+  const std::string cmake = ReadFile(emb + "/CMakeLists.txt");
+  EXPECT_NE(cmake.find("anyact_robot(template)\nanyact_robot(rover)\n"), std::string::npos);
+  // Again: refused, and the list keeps one line.
+  EXPECT_NE(Run({"new", "robot", "rover", "--dir", emb}), 0);
+  EXPECT_NE(ReadFile(log_).find("NAME=rover: already exists"), std::string::npos) << ReadFile(log_);
+  EXPECT_EQ(ReadFile(emb + "/CMakeLists.txt"), cmake);
+}
+
+TEST_F(NewRobotTest, ABadNameWritesNothing) {
+  const std::string emb = dir_ + "/embodiments";
+  const std::string cmake = ReadFile(emb + "/CMakeLists.txt");
+  for (const char* name : {"Rover", "2wheels", "class", "a-b", "template"}) {
+    EXPECT_NE(Run({"new", "robot", name, "--dir", emb}), 0) << name;
+    EXPECT_NE(ReadFile(log_).find(std::string("NAME=") + name), std::string::npos)
+        << ReadFile(log_);
+  }
+  EXPECT_EQ(ReadFile(emb + "/CMakeLists.txt"), cmake);
+  EXPECT_FALSE(fs::exists(emb + "/Rover"));
+  EXPECT_FALSE(fs::exists(emb + "/class"));
+}
+
+TEST_F(NewRobotTest, DatagenRobotRecordsTheExpertsDemosFromStatesTheEvaluationDoesNotUse) {
+  const std::string out = dir_ + "/reach.h5";
+  ASSERT_EQ(Run({"datagen", "robot", "--embodiment", "template", "--suite", "reach", "--demos",
+                 "6", "--out", out}),
+            0)
+      << ReadFile(log_);
+  EXPECT_NE(ReadFile(log_).find("| template | reach | 6 | 100.0% | 6 |"), std::string::npos)
+      << ReadFile(log_);
+  const learning::DatasetReader reader = learning::DatasetReader::Open(out);
+  ASSERT_EQ(reader.size(), 6);
+  EXPECT_EQ(reader.attributes().at("generator"), "anyact datagen robot");
+  for (int i = 0; i < reader.size(); ++i) {
+    const learning::Demo d = reader.Read(i);
+    EXPECT_EQ(d.embodiment, "template");
+    EXPECT_TRUE(d.success);
+    EXPECT_GE(std::stoi(d.attributes.at("init_index")), 1000) << "an evaluation state";
+    EXPECT_EQ(d.latent.num_tokens, 0) << "tokens come from `anyact label`, not zeros";
+    EXPECT_EQ(d.action_dim, 2);
+    EXPECT_GT(d.num_steps, 1);
+  }
+  // An existing file is refused, and left as it was.
+  const auto size = fs::file_size(out);
+  EXPECT_NE(Run({"datagen", "robot", "--embodiment", "template", "--suite", "reach", "--demos",
+                 "2", "--out", out}),
+            0);
+  EXPECT_NE(ReadFile(log_).find("--out=" + out + ": exists"), std::string::npos) << ReadFile(log_);
+  EXPECT_EQ(fs::file_size(out), size);
+  // A robot whose binding has no expert: refused before any file is made.
+  EXPECT_NE(Run({"datagen", "robot", "--embodiment", "planar_nav", "--demos", "2", "--out",
+                 dir_ + "/nav.h5"}),
+            0);
+  EXPECT_NE(ReadFile(log_).find("has no expert"), std::string::npos) << ReadFile(log_);
+  EXPECT_FALSE(fs::exists(dir_ + "/nav.h5"));
+}
+
+}  // namespace
+}  // namespace anyact
