@@ -46,7 +46,10 @@ TEST_F(NewRobotTest, CopiesTheTemplateRenamedAndRegistersIt) {
   EXPECT_EQ(embodiments::sdk::LoadEmbodimentSpecFile(emb + "/rover/spec.yaml").name, "rover");
   // One registration line, after the others.
   const std::string cmake = ReadFile(emb + "/CMakeLists.txt");
-  EXPECT_NE(cmake.find("anyact_robot(template)\nanyact_robot(rover)\n"), std::string::npos);
+  const size_t line = cmake.find("\nanyact_robot(rover)\n");
+  ASSERT_NE(line, std::string::npos) << cmake;
+  EXPECT_EQ(cmake.find("anyact_robot(rover)", line + 2), std::string::npos) << "twice";
+  EXPECT_LT(cmake.rfind("\nanyact_robot(template)\n"), line);
   // Again: refused, and the list keeps one line.
   EXPECT_NE(Run({"new", "robot", "rover", "--dir", emb}), 0);
   EXPECT_NE(ReadFile(log_).find("NAME=rover: already exists"), std::string::npos) << ReadFile(log_);

@@ -36,11 +36,12 @@ RobotOptions ShortEpisode(const EmbodimentSpec& spec) {
   return {.max_steps = spec.kind == EmbodimentKind::kArm ? kSettleSteps + 5 : 5};
 }
 
-// The middle of every dimension's range (navigation: a valid id, rounded down).
+// The middle of every dimension's range (a discrete id rounded down; a two-state dimension at
+// its low state, as a gripper open or a base that does not stop).
 std::vector<float> MidAction(const EmbodimentSpec& spec) {
   std::vector<float> a;
   for (const auto& d : spec.actions) {
-    const double mid = 0.5 * (d.low + d.high);
+    const double mid = d.binary ? d.low : 0.5 * (d.low + d.high);
     a.push_back(static_cast<float>(spec.discrete() ? std::floor(mid) : mid));
   }
   return a;
