@@ -28,6 +28,7 @@ macro(anyact_robot name)
   list(APPEND ANYACT_ROBOT_NAMES ${name})
 endmacro()
 anyact_robot(template)
+anyact_robot(diff_drive)
 
 # The registry: each registered robot's binding, else the binding its spec's kind calls for.
 set(robot_decls "")
