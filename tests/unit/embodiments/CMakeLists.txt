@@ -16,6 +16,12 @@ anyact_test(robot_conformance_test
   LIBS anyact_robots anyact_decoders anyact_model_folder anyact_transport
   LABELS unit TIMEOUT 300)
 
+# The registry of robot bindings.
+anyact_test(robots_test
+  SOURCES robots_test.cc
+  LIBS anyact_robots
+  LABELS unit)
+
 anyact_test(episode_recorder_test
   SOURCES sdk/episode_recorder_test.cc
   LIBS anyact_episode_recorder anyact_transport
