@@ -23,9 +23,9 @@ struct Marker {
 };
 constexpr Marker kMarkers[] = {
     {"red", 220, 40, 40}, {"green", 40, 190, 60}, {"blue", 50, 80, 230}, {"yellow", 230, 210, 40}};
-constexpr int kTasks = 4;             // task i: reach marker i
-constexpr double kHalfSize = 1.0;     // the canvas spans [-1, 1] m on both axes
-constexpr double kReached = 0.08;     // metres: success
+constexpr int kTasks = 4;          // task i: reach marker i
+constexpr double kHalfSize = 1.0;  // the canvas spans [-1, 1] m on both axes
+constexpr double kReached = 0.08;  // metres: success
 
 class DotEnvironment : public sim::Environment {
  public:
@@ -42,7 +42,6 @@ class DotEnvironment : public sim::Environment {
       throw core::ConfigError(spec_.name, "trial", std::to_string(e.trial), "must be >= 0");
     std::mt19937 rng(static_cast<uint32_t>(e.trial) * 7919u + 17u);  // the layout of this trial
     std::uniform_real_distribution<double> u(-0.8, 0.8);
-    for (auto& m : markers_) m = {u(rng), u(rng)};
     dot_ = {u(rng), u(rng)};
     task_ = e.task;
     steps_ = 0;
@@ -55,8 +54,8 @@ class DotEnvironment : public sim::Environment {
     out->height = h;
     out->rgb.assign(size_t(w) * h * 3, 90);  // a grey canvas
     for (int i = 0; i < kTasks; ++i)
-      Draw(out, markers_[i], 4, kMarkers[i].r, kMarkers[i].g, kMarkers[i].b);
-    Draw(out, dot_, 2, 255, 255, 255);
+      Draw(out, markers_[i], 8, kMarkers[i].r, kMarkers[i].g, kMarkers[i].b);
+    Draw(out, dot_, 5, 255, 255, 255);
     out->proprio = {float(dot_[0]), float(dot_[1])};
     out->instruction = std::string("move the dot to the ") + kMarkers[task_].colour + " marker";
   }
@@ -99,8 +98,9 @@ class DotEnvironment : public sim::Environment {
   bool ExpertAction(std::vector<float>* action) override {
     // Head for the target at full speed, easing in so as not to overshoot within a step.
     const double dx = markers_[task_][0] - dot_[0], dy = markers_[task_][1] - dot_[1];
+    const double top = spec_.actions[0].high;  // m/s
     const double speed =
-        std::min(1.0, Distance() * spec_.control_rate_hz) / std::max(Distance(), 1e-9);
+        std::min(top, Distance() * spec_.control_rate_hz) / std::max(Distance(), 1e-9);
     *action = {float(dx * speed), float(dy * speed)};
     return true;
   }
@@ -129,7 +129,9 @@ class DotEnvironment : public sim::Environment {
 
   sdk::EmbodimentSpec spec_;
   int max_steps_;
-  std::array<std::array<double, 2>, kTasks> markers_{};
+  // Each colour in its own corner: where to go follows from the instruction alone.
+  const std::array<std::array<double, 2>, kTasks> markers_{
+      {{-0.6, 0.6}, {0.6, 0.6}, {0.6, -0.6}, {-0.6, -0.6}}};
   std::array<double, 2> dot_{};
   int task_ = 0, steps_ = 0;
   bool done_ = true;
