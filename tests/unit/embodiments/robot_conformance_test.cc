@@ -140,8 +140,9 @@ TEST_P(RobotConformanceTest, ApplyReturnsAnActionOfTheSpecsSizeInRange) {
   const sim::StepResult r = env_->Apply(far);
   ASSERT_EQ(r.applied.size(), static_cast<size_t>(spec_.action_dim()));
   for (int i = 0; i < spec_.action_dim(); ++i) {
-    EXPECT_GE(r.applied[i], spec_.actions[i].low) << spec_.actions[i].name;
-    EXPECT_LE(r.applied[i], spec_.actions[i].high) << spec_.actions[i].name;
+    // Actions are float32 (as on the wire): a range like 0.3 is its nearest float.
+    EXPECT_GE(r.applied[i], float(spec_.actions[i].low)) << spec_.actions[i].name;
+    EXPECT_LE(r.applied[i], float(spec_.actions[i].high)) << spec_.actions[i].name;
   }
 }
 
@@ -231,8 +232,8 @@ TEST_P(RobotConformanceTest, TheDecoderReturnsChunksInsideTheSpecsRanges) {
     for (size_t i = 0; i < chunk.values.size(); ++i) {
       const auto& d = spec_.actions[i % spec_.actions.size()];
       const float v = chunk.values[i];
-      EXPECT_GE(v, d.low) << d.name << " at " << i << ", trial " << trial;
-      EXPECT_LE(v, d.high) << d.name << " at " << i << ", trial " << trial;
+      EXPECT_GE(v, float(d.low)) << d.name << " at " << i << ", trial " << trial;
+      EXPECT_LE(v, float(d.high)) << d.name << " at " << i << ", trial " << trial;
       if (spec_.discrete()) {
         EXPECT_EQ(v, std::round(v)) << "an id must be an integer";
       }
