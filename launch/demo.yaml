@@ -1,5 +1,6 @@
-# The README's main job: one policy server and three robots of different kinds running episodes
-# at the same time, each its own process over DDS.
+# The README's main job: one policy server and four robots of different kinds running episodes
+# at the same time, each its own process over DDS. diff_drive is the robot added through
+# embodiments/template (docs/adding-a-robot.md).
 dds: cyclonedds
 on_failure: stop
 processes:
@@ -17,4 +18,8 @@ processes:
   - name: nav
     verb: client
     args: [--embodiment, planar_nav, --nav, val_unseen, --trials, "3",
+           --models, models/default, --video, runs/demo/videos]
+  - name: diff_drive
+    verb: client
+    args: [--embodiment, diff_drive, --nav, val_unseen, --trials, "3",
            --models, models/default, --video, runs/demo/videos]

@@ -12,6 +12,10 @@ checks:
   - {models: default, embodiment: planar_nav,
      args: [--nav, val_unseen, --nav-scale, "0.05", --trials, "12", --oracle-stop],
      episodes: 12, successes: 3, slack: 1}
+  # The robot added through the template (docs/adding-a-robot.md), its decoder on the frozen policy.
+  - {models: default, embodiment: diff_drive,
+     args: [--nav, val_unseen, --nav-scale, "0.05", --trials, "12", --oracle-stop],
+     episodes: 12, successes: 4, slack: 1}
   - {models: default, embodiment: arm7, args: [--suite, spatial, --trials, "10"],
      episodes: 100, successes: 30, slack: 5, slow: true}
   - {models: bc_arm7, embodiment: arm7, args: [--suite, spatial, --trials, "1"],

@@ -1,0 +1,24 @@
+stage: 2
+variant: univla
+target: features
+window_s: 1
+nav_rate_hz: 1
+stride: 1
+steps: 1000
+batch: 32
+lr: 0.0003
+lr_schedule: constant
+warmup: 100
+seed: 1
+model_dim: 64
+blocks: 2
+heads: 4
+queries: 4
+codes: 16
+tc_queries: 4
+tc_codes: 16
+ti_encoder: frozen
+tc_init: stage1
+init: "/tmp/train/lam_s1"
+data:
+  - "/tmp/data/arm7_spatial.h5"
