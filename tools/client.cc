@@ -42,6 +42,7 @@ struct ClientOptions {
   std::string video;
   std::string record;  // --record FILE.h5
   bool force = false;  // --force: replace an existing --record file
+  double ensemble_decay = sdk::RunnerOptions{}.ensemble_decay;
 };
 
 void PrintLatency(const std::vector<sdk::EpisodeReport>& reports) {
@@ -140,6 +141,7 @@ int RunClient(const ClientOptions& o) {
   sdk::RunnerOptions rop;
   rop.clock = clock;
   rop.suite = suite;
+  rop.ensemble_decay = o.ensemble_decay;
   rop.watchdog.deadline_ns = int64_t(o.deadline_ms) * 1'000'000;
   rop.watchdog.resend_ns = 2 * rop.watchdog.deadline_ns;
   rop.history_k = spec.FrameInterval(learning::policy::ReadManifest(o.models).history_window_s);
@@ -188,6 +190,7 @@ void RegisterClient(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--clock", o->clock, "sim (lock-step, deterministic) or wall (real time)")
       ->capture_default_str();
+  AddEnsembleDecayOption(sub, &o->ensemble_decay);
   sub->add_option("--deadline-ms", o->deadline_ms, "hold when a reply is later than this")
       ->capture_default_str();
   sub->add_option("--instance", o->instance,

@@ -44,6 +44,14 @@ void AddEvalSetOptions(CLI::App* sub, EvalSetOptions* o) {
   sub->add_option("--top-p", o->top_p, "nucleus sampling mass")->capture_default_str();
 }
 
+void AddEnsembleDecayOption(CLI::App* sub, double* decay) {
+  sub->add_option("--ensemble-decay", *decay,
+                  "temporal ensembling: chunk weights exp(-D x age), newest age 0; negative: "
+                  "the oldest chunk weighs most (ACT)")
+      ->capture_default_str()
+      ->check(CLI::Range(-5.0, 5.0));
+}
+
 std::string SuiteFor(const sdk::EmbodimentSpec& spec, const EvalSetOptions& o) {
   switch (spec.kind) {
     case sdk::EmbodimentKind::kArm:

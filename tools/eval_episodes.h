@@ -40,6 +40,9 @@ struct EvalSetOptions : EpisodeSetOptions {
 };
 
 void AddEvalSetOptions(CLI::App* sub, EvalSetOptions* o);
+// --ensemble-decay D: chunk weights exp(-D x age), the newest chunk age 0 (UniVLA's 0.1); a
+// negative D weights the oldest prediction most, as ACT does.
+void AddEnsembleDecayOption(CLI::App* sub, double* decay);
 
 // The suite (arms) or split (navigation) `spec` runs. Throws core::ConfigError naming --suite or
 // --nav when the robot's kind has none given, and --embodiment(s) for a video-only robot.

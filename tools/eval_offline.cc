@@ -41,12 +41,13 @@ struct EvalOfflineOptions {
   int workers = 1;     // threads, each with its own simulator, model host and decoder
   std::string render;  // a video per episode into this folder
   bool per_task = false;
+  double ensemble_decay = sdk::RunnerOptions{}.ensemble_decay;
 };
 
 class OfflineEpisodes {
  public:
   OfflineEpisodes(const EvalOfflineOptions& o, sdk::EmbodimentSpec spec, std::string suite)
-      : spec_(std::move(spec)), suite_(std::move(suite)) {
+      : spec_(std::move(spec)), suite_(std::move(suite)), decay_(o.ensemble_decay) {
     env_ = embodiments::MakeEnvironment(spec_, {.suite = suite_,
                                                 .nav_episodes = o.set.episodes,
                                                 .nav_scale = o.set.nav_scale,
@@ -69,8 +70,7 @@ class OfflineEpisodes {
     const uint64_t id = sdk::EpisodeId(suite_, 0, episode);
     env_->Reset(episode);
     decoder_->Reset();
-    sdk::ChunkEnsembler ensembler(
-        sdk::EnsembleParamsFor(spec_, sdk::RunnerOptions{}.ensemble_decay));
+    sdk::ChunkEnsembler ensembler(sdk::EnsembleParamsFor(spec_, decay_));
     sdk::TokenHistory past(history_k_);
     sim::EnvObservation obs;
     for (uint32_t step = 0; !env_->Done(); ++step) {
@@ -110,6 +110,7 @@ class OfflineEpisodes {
 
   sdk::EmbodimentSpec spec_;
   std::string suite_;
+  double decay_;
   std::unique_ptr<sim::Environment> env_;
   std::unique_ptr<sdk::Decoder> decoder_;
   std::unique_ptr<policy_server::ModelHost> host_;
@@ -182,6 +183,7 @@ void RegisterEvalOffline(CLI::App* eval) {
       ->capture_default_str();
   sub->add_flag("--per-task", o->per_task, "also print the success rate of each task");
   sub->add_option("--render", o->render, "write every episode's camera view as an mp4 into DIR");
+  AddEnsembleDecayOption(sub, &o->ensemble_decay);
   SetAction(sub, [o] { return RunOffline(*o); });
 }
 
