@@ -189,7 +189,8 @@ endforeach()
 # The new-robot path: `anyact new robot` and `anyact datagen robot`.
 anyact_test(new_robot_test
   SOURCES integration/embodiments/new_robot_test.cc
-  LIBS anyact_embodiment_spec anyact_datasets anyact_core
+  LIBS anyact_embodiment_spec anyact_datasets anyact_decoders anyact_core
   LABELS integration TIMEOUT 300)
-target_compile_definitions(new_robot_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
+target_compile_definitions(new_robot_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>"
+                           ANYACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(new_robot_test anyact)

@@ -170,8 +170,17 @@ int Run(const TrainActionsOptions& o) {
   d.num_visual = o.spatial ? p : 0;
   dec::LatentDecoder decoder =
       resuming ? dec::LoadDecoder((dir / "checkpoint.pt").string()) : dec::LatentDecoder(d);
-  if (!resuming && !spec.discrete())
-    decoder->SetActionRange(data.ActionQuantile(0.01), data.ActionQuantile(0.99));
+  if (!resuming && !spec.discrete()) {
+    torch::Tensor lo = data.ActionQuantile(0.01), hi = data.ActionQuantile(0.99);
+    // A two-state value keeps its spec's two states: a rare one (a stop, 1% of the steps) would
+    // fall outside the percentiles, and the decoder could never command it.
+    for (int i = 0; i < spec.action_dim(); ++i) {
+      if (!spec.actions[i].binary) continue;
+      lo[i] = spec.actions[i].low;
+      hi[i] = spec.actions[i].high;
+    }
+    decoder->SetActionRange(lo, hi);
+  }
   if (!resuming && d.proprio_dim > 0) {
     const torch::Tensor pf = dec::ProprioFeatures(data.TrainProprio(), d.axis_angle_at);
     decoder->SetProprioStats(pf.mean(0), pf.std(0));

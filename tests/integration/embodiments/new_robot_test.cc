@@ -8,6 +8,7 @@
 
 #include "embodiments/sdk/embodiment_spec.h"
 #include "learning/datasets/hdf5_dataset.h"
+#include "learning/decoders/latent_decoder.h"
 #include "tests/support/anyact_runs.h"
 
 namespace anyact {
@@ -24,7 +25,8 @@ class NewRobotTest : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     // A copy of the embodiments folder: the template and the registration list.
-    fs::copy(embodiments::sdk::EmbodimentsDir(), dir_ + "/embodiments", fs::copy_options::recursive);
+    fs::copy(embodiments::sdk::EmbodimentsDir(), dir_ + "/embodiments",
+             fs::copy_options::recursive);
   }
   void TearDown() override { fs::remove_all(dir_); }
   int Run(const std::vector<std::string>& args) { return RunAnyact(args, log_ = dir_ + "/log"); }
@@ -71,8 +73,8 @@ TEST_F(NewRobotTest, ABadNameWritesNothing) {
 
 TEST_F(NewRobotTest, DatagenRobotRecordsTheExpertsDemosFromStatesTheEvaluationDoesNotUse) {
   const std::string out = dir_ + "/reach.h5";
-  ASSERT_EQ(Run({"datagen", "robot", "--embodiment", "template", "--suite", "reach", "--demos",
-                 "6", "--out", out}),
+  ASSERT_EQ(Run({"datagen", "robot", "--embodiment", "template", "--suite", "reach", "--demos", "6",
+                 "--out", out}),
             0)
       << ReadFile(log_);
   EXPECT_NE(ReadFile(log_).find("| template | reach | 6 | 100.0% | 6 |"), std::string::npos)
@@ -91,8 +93,8 @@ TEST_F(NewRobotTest, DatagenRobotRecordsTheExpertsDemosFromStatesTheEvaluationDo
   }
   // An existing file is refused, and left as it was.
   const auto size = fs::file_size(out);
-  EXPECT_NE(Run({"datagen", "robot", "--embodiment", "template", "--suite", "reach", "--demos",
-                 "2", "--out", out}),
+  EXPECT_NE(Run({"datagen", "robot", "--embodiment", "template", "--suite", "reach", "--demos", "2",
+                 "--out", out}),
             0);
   EXPECT_NE(ReadFile(log_).find("--out=" + out + ": exists"), std::string::npos) << ReadFile(log_);
   EXPECT_EQ(fs::file_size(out), size);
@@ -102,6 +104,41 @@ TEST_F(NewRobotTest, DatagenRobotRecordsTheExpertsDemosFromStatesTheEvaluationDo
             0);
   EXPECT_NE(ReadFile(log_).find("has no expert"), std::string::npos) << ReadFile(log_);
   EXPECT_FALSE(fs::exists(dir_ + "/nav.h5"));
+}
+
+// The guide's chain for a robot added through the template (docs/adding-a-robot.md, steps 3-6):
+// its expert's demos, the shipped backbone's features and LAM's labels, a decoder on a copy of the
+// shipped models, and episodes evaluated with it.
+TEST_F(NewRobotTest, TheGuidesChainTrainsADecoderThatRuns) {
+  const std::string data = dir_ + "/dd.h5", models = dir_ + "/models";
+  // Three long episodes of the train split (147-166 steps): a stop on under 1% of the steps.
+  ASSERT_EQ(Run({"datagen", "robot", "--embodiment", "diff_drive", "--tasks", "34,72,102",
+                 "--demos", "3", "--nav-scale", "0.05", "--out", data}),
+            0)
+      << ReadFile(log_);
+  const std::string shipped = std::string(ANYACT_SOURCE_DIR) + "/models/default";
+  ASSERT_EQ(Run({"features", "--backbone", shipped + "/backbone.pt", "--data", data}), 0)
+      << ReadFile(log_);
+  ASSERT_EQ(Run({"label", "--lam", shipped + "/lam", "--data", data}), 0) << ReadFile(log_);
+  fs::copy(shipped, models, fs::copy_options::recursive);
+  fs::remove(models + "/decoders/diff_drive.pt");
+  ASSERT_EQ(Run({"train", "decoder", "--models", models, "--embodiment", "diff_drive", "--data",
+                 data, "--steps", "20", "--warmup", "2", "--log-every", "10", "--threads", "1"}),
+            0)
+      << ReadFile(log_);
+  // The stop is 1 on about 1% of the steps, below the 99th percentile that scales the other
+  // values: it keeps its two states, so the decoder can command it.
+  const learning::decoders::LatentDecoder d =
+      learning::decoders::LoadDecoder(models + "/decoders/diff_drive.pt");
+  EXPECT_EQ(d->action_low()[2].item<float>(), 0.0f);
+  EXPECT_EQ(d->action_high()[2].item<float>(), 1.0f);
+  ASSERT_EQ(Run({"eval", "offline", "--models", models, "--embodiment", "diff_drive", "--nav",
+                 "val_unseen", "--nav-scale", "0.05", "--trials", "2", "--max-steps", "40",
+                 "--temperature", "0"}),
+            0)
+      << ReadFile(log_);
+  EXPECT_NE(ReadFile(log_).find("| diff_drive | val_unseen | 2 |"), std::string::npos)
+      << ReadFile(log_);
 }
 
 }  // namespace
