@@ -27,6 +27,15 @@ constexpr int kTasks = 4;          // task i: reach marker i
 constexpr double kHalfSize = 1.0;  // the canvas spans [-1, 1] m on both axes
 constexpr double kReached = 0.08;  // metres: success
 
+// The dot's top speed is a norm, which the spec's per-axis ranges cannot state: a command beyond
+// it is scaled down, keeping its direction. Apply and the decoded chunks (adapt_chunk) share it.
+void LimitSpeed(float& vx, float& vy, double top) {
+  const double speed = std::hypot(vx, vy);
+  if (speed <= top) return;
+  const float scale = static_cast<float>(top / speed);
+  vx *= scale, vy *= scale;
+}
+
 class DotEnvironment : public sim::Environment {
  public:
   DotEnvironment(const sdk::EmbodimentSpec& spec, int max_steps)
@@ -64,10 +73,11 @@ class DotEnvironment : public sim::Environment {
     if (done_) return {{}, true};
     if (action.size() != 2 || !std::isfinite(action[0]) || !std::isfinite(action[1])) return Hold();
     std::vector<float> applied(2);
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < 2; ++i)
       applied[i] = std::clamp(action[i], float(spec_.actions[i].low), float(spec_.actions[i].high));
+    LimitSpeed(applied[0], applied[1], spec_.actions[0].high);
+    for (int i = 0; i < 2; ++i)
       dot_[i] = std::clamp(dot_[i] + applied[i] / spec_.control_rate_hz, -kHalfSize, kHalfSize);
-    }
     return Finish(std::move(applied));
   }
 
@@ -143,10 +153,17 @@ class DotEnvironment : public sim::Environment {
 ANYACT_ROBOT_BINDING(template) {
   return {.environment = [](const sdk::EmbodimentSpec& spec,
                             const RobotOptions& options) -> std::unique_ptr<sim::Environment> {
-    if (!options.suite.empty() && options.suite != "reach")
-      throw core::ConfigError("command line", "--suite", options.suite,
-                              spec.name + " has one suite: reach");
-    const int max_steps = options.max_steps > 0 ? options.max_steps : spec.sim.max_steps;
-    return std::make_unique<template_robot::DotEnvironment>(spec, max_steps);
-  }};
+            if (!options.suite.empty() && options.suite != "reach")
+              throw core::ConfigError("command line", "--suite", options.suite,
+                                      spec.name + " has one suite: reach");
+            const int max_steps = options.max_steps > 0 ? options.max_steps : spec.sim.max_steps;
+            return std::make_unique<template_robot::DotEnvironment>(spec, max_steps);
+          },
+          // Optional: what the robot does to each decoded chunk before it is ensembled.
+          .adapt_chunk =
+              [](const sdk::EmbodimentSpec& spec, sdk::ActionChunk& chunk) {
+                for (int i = 0; i < chunk.chunk_size; ++i)
+                  template_robot::LimitSpeed(chunk.values[size_t(i) * 2],
+                                             chunk.values[size_t(i) * 2 + 1], spec.actions[0].high);
+              }};
 }
