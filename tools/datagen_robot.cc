@@ -63,6 +63,9 @@ int Run(const DatagenRobotOptions& o) {
          embodiments::EpisodeList(spec, *env, o.tasks, (o.demos + 1) * 2))
       candidates.push_back({.task = e.task, .trial = e.trial + o.first_trial});
   }
+  if (candidates.empty())
+    throw core::ConfigError("command line", spec.navigates() ? "--nav" : "--suite", suite,
+                            "has no episodes to record");
   std::string command;
   for (const std::string& arg : CommandLine()) command += (command.empty() ? "" : " ") + arg;
   sdk::RecorderOptions ro{

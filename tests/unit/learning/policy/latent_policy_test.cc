@@ -74,7 +74,9 @@ TEST(LatentPolicyTest, APinnedHeadAlwaysAnswersCodeZero) {
       p->Generate(x.features, x.words, x.history, {.temperature = 1.0, .top_p = 1.0}, &gens);
   EXPECT_TRUE(torch::equal(sampled.tokens, torch::zeros({8, 4}, torch::kLong)));
   for (const auto& item : p->named_parameters())
-    if (item.key().find("head") == 0) EXPECT_FALSE(item.value().requires_grad()) << item.key();
+    if (item.key().find("head") == 0) {
+      EXPECT_FALSE(item.value().requires_grad()) << item.key();
+    }
 }
 
 }  // namespace
