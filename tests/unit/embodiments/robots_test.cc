@@ -2,6 +2,7 @@
 // client runs with the robot's adapt_chunk applied, and the refusal of a robot with no binding.
 #include "embodiments/robots.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -27,8 +28,12 @@ class FixedDecoder : public sdk::Decoder {
   sdk::ActionChunk chunk_;
 };
 
+// Among others: a user's own robot (docs/adding-a-robot.md) registers beside them.
 TEST(RobotsTest, TheTemplateAndTheDiffDriveAreRegistered) {
-  EXPECT_EQ(RegisteredRobots(), (std::vector<std::string>{"diff_drive", "template"}));
+  const std::vector<std::string> robots = RegisteredRobots();
+  EXPECT_TRUE(std::is_sorted(robots.begin(), robots.end()));
+  for (const char* name : {"diff_drive", "template"})
+    EXPECT_NE(std::find(robots.begin(), robots.end(), name), robots.end()) << name;
 }
 
 TEST(RobotsTest, TheDiffDrivesChunksObeyItsWheelLimit) {
