@@ -33,7 +33,8 @@ TEST(ChunkEnsemblerTest, BinaryColumnsSnapTheMeanToTheNearerEnd) {
   ensembler.Reset();
   ensembler.Add(0, Chunk(2, 2, {0.5f, -0.2f, 0.5f, -0.2f}));
   EXPECT_EQ(ensembler.ActionAt(0), (std::vector<float>{0.5f, -1.0f}));
-  // From a spec: the gripper column of the arms, none for navigation's ids.
+  // From a spec: the gripper column of the arms, none for navigation's ids, and a navigating
+  // robot with continuous actions (a base's stop) snaps its own.
   EmbodimentSpec arm;
   arm.kind = EmbodimentKind::kArm;
   arm.actions = {{.name = "dx"}, {.name = "gripper", .low = 0, .high = 2, .binary = true}};
@@ -42,6 +43,9 @@ TEST(ChunkEnsemblerTest, BinaryColumnsSnapTheMeanToTheNearerEnd) {
   EXPECT_EQ(p.snap[0].column, 1);
   EXPECT_EQ(p.snap[0].high, 2.0f);
   arm.kind = EmbodimentKind::kNavigation;
+  arm.action_type = "velocity";
+  EXPECT_EQ(EnsembleParamsFor(arm, 0.1).snap.size(), 1u);
+  arm.action_type = "discrete";
   EXPECT_TRUE(EnsembleParamsFor(arm, 0.1).snap.empty());
 }
 
