@@ -61,6 +61,9 @@ int Init(const InitOptions& o) {
     d.chunk_size = spec.chunk_size;
     d.action_dim = spec.action_dim();
     d.num_classes = spec.discrete() ? int64_t(spec.discrete_actions.size()) : 0;
+    // Each robot's own stream, from the seed and its name: adding a robot (a folder of
+    // embodiments/) leaves the other robots' seeded weights as they were.
+    torch::manual_seed(o.seed ^ (uint64_t{spec.id} << 20));
     learning::decoders::LatentDecoder decoder(d);
     m.decoders[name] = "decoders/" + name + ".pt";
     learning::decoders::SaveDecoder(decoder, m.Path(m.decoders[name]));
