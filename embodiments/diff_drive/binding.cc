@@ -51,15 +51,7 @@ class DiffDriveEnvironment : public sim::Environment {
     blocked_ = false;
   }
 
-  void Observe(sim::EnvObservation* out) override {
-    const nav::World& world = episodes_.house().world;
-    camera_.Render(world, world.pose(), &frame_);
-    out->width = frame_.width;
-    out->height = frame_.height;
-    out->rgb = frame_.rgb;
-    out->proprio.clear();
-    out->instruction = episodes_.episode().instruction;
-  }
+  void Observe(sim::EnvObservation* out) override { episodes_.Observe(camera_, &frame_, out); }
 
   sim::StepResult Apply(std::span<const float> action) override {
     if (episodes_.done()) return {{}, true};

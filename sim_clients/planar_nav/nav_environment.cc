@@ -3,7 +3,6 @@
 #include <cmath>
 #include <vector>
 
-#include "core/check.h"
 #include "core/error.h"
 #include "sim_clients/planar_nav/camera.h"
 #include "sim_clients/planar_nav/episode_io.h"
@@ -24,16 +23,7 @@ class NavEnvironment : public sim::Environment {
   int NumTasks() const override { return episodes_.size(); }
   void Reset(const EpisodeSpec& spec) override { episodes_.Reset(spec); }
 
-  void Observe(EnvObservation* out) override {
-    ANYACT_CHECK(episodes_.started());  // Reset first
-    const World& world = episodes_.house().world;
-    camera_.Render(world, world.pose(), &frame_);
-    out->width = frame_.width;
-    out->height = frame_.height;
-    out->rgb = frame_.rgb;
-    out->proprio.clear();
-    out->instruction = episodes_.episode().instruction;
-  }
+  void Observe(EnvObservation* out) override { episodes_.Observe(camera_, &frame_, out); }
 
   StepResult Apply(std::span<const float> action) override {
     if (episodes_.done()) return {{}, true};

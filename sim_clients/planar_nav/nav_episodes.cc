@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "sim_clients/planar_nav/metrics.h"
 
@@ -84,6 +85,16 @@ EpisodeOutcome NavEpisodes::Outcome() const {
                {"ndtw", m.ndtw},
                {"sdtw", m.sdtw}};
   return o;
+}
+
+void NavEpisodes::Observe(const Camera& camera, Frame* frame, EnvObservation* out) const {
+  ANYACT_CHECK(started());  // Reset first
+  camera.Render(house_->world, house_->world.pose(), frame);
+  out->width = frame->width;
+  out->height = frame->height;
+  out->rgb = frame->rgb;
+  out->proprio.clear();
+  out->instruction = episode_->instruction;
 }
 
 }  // namespace anyact::sim::nav

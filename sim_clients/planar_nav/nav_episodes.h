@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "sim_clients/environment.h"
+#include "sim_clients/planar_nav/camera.h"
 #include "sim_clients/planar_nav/episodes.h"
 #include "sim_clients/planar_nav/geodesic.h"
 #include "sim_clients/planar_nav/house.h"
@@ -50,6 +51,9 @@ class NavEpisodes {
   int steps() const { return steps_; }
   // The metrics of the positions so far: ne, sr, osr, tl, spl, ndtw, sdtw.
   EpisodeOutcome Outcome() const;
+  // What the agent sees: `camera`'s frame from its pose (rendered into `frame`, which the caller
+  // keeps to reuse its buffers) and the instruction; no proprioception. Reset first.
+  void Observe(const Camera& camera, Frame* frame, EnvObservation* out) const;
 
  private:
   Split split_;
