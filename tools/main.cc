@@ -5,12 +5,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/allocator.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "tools/new_robot.h"
 #include "tools/verbs.h"
 
 int main(int argc, char** argv) {
+  anyact::core::KeepFreedMemory();
   CLI::App app{"anyact: a generalist latent-action policy over DDS, with simulated robots"};
   app.require_subcommand(1);
   std::string log_level = "info";
