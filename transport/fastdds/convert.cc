@@ -16,10 +16,13 @@ static_assert(w::kMaxActionValues == msg::kMaxActionValues);
 static_assert(w::kMaxMetrics == msg::kMaxMetrics);
 static_assert(w::kMaxPingBytes == msg::kMaxPingBytes);
 
-// fixed_string would truncate silently; strings were validated to fit before this point.
+// fixed_string would truncate silently; strings were validated to fit, and to hold no NUL, before
+// this point. Assigned as a C string: Fast DDS 2.9's assign(data, n) writes no terminator, so a
+// reused wire sample kept the tail of a longer earlier string, which c_str() (what CDR sends)
+// then carried, or which overflowed the payload sized from size(): the write failed.
 template <size_t N>
 void PutString(const std::string& s, eprosima::fastrtps::fixed_string<N>& dst) {
-  dst.assign(s.data(), s.size());
+  dst = s.c_str();
 }
 
 template <size_t N>

@@ -1,4 +1,5 @@
-// Writers reject invalid samples before they reach the wire, on both vendors.
+// Writers reject invalid samples before they reach the wire, and send what they were given, on
+// both vendors.
 
 #include <gtest/gtest.h>
 
@@ -40,6 +41,29 @@ TEST_P(WriterTest, OutOfBoundSequenceIsRejectedBeforeTheWireAndCounted) {
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0].step, 1u);
   EXPECT_EQ(reader->Stats().rejected, 0u);
+}
+
+TEST_P(WriterTest, AShorterStringAfterALongerOneArrivesAsWritten) {
+  // A writer reuses its wire sample; each string must be the new one alone, never the new one
+  // with the tail of the last (a robot's next task has a shorter instruction).
+  auto p = Join();
+  auto reader = p->CreateReader<msg::Observation>("test/strings", StreamQos());
+  auto writer = p->CreateWriter<msg::Observation>("test/strings", StreamQos());
+  ASSERT_TRUE(writer->WaitForReaders(1, 10s));
+  const std::vector<std::string> texts = {std::string(300, 'l'), "short", std::string(120, 'm'),
+                                          ""};
+  for (size_t i = 0; i < texts.size(); ++i) {
+    msg::Observation o = testing::SampleObservation(5, static_cast<uint32_t>(i));
+    o.instruction = texts[i];
+    ASSERT_TRUE(writer->Write(o).ok()) << "sample " << i;
+  }
+  std::vector<msg::Observation> got;
+  for (int tries = 0; got.size() < texts.size() && tries < 100; ++tries) {
+    reader->Wait(100ms);
+    reader->Take(&got);
+  }
+  ASSERT_EQ(got.size(), texts.size());
+  for (size_t i = 0; i < texts.size(); ++i) EXPECT_EQ(got[i].instruction, texts[i]) << i;
 }
 
 TEST_P(WriterTest, OneTopicNameCannotCarryTwoTypes) {
