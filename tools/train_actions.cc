@@ -5,10 +5,14 @@
 //   backbone, instruction encoder, transformer and head, trained end to end on the actions with no
 //   latent tokens (the policy's token head is pinned to code 0, so it serves like any models
 //   folder). With --train-backbone the backbone learns too, from frames with random shifts, and
-//   the folder ships the trained one. Continuous actions: L2 (--loss l1 for L1) on actions scaled
-//   to [-1, 1] by their 1st/99th percentiles (kept in the decoder); discrete ones: cross-entropy
-//   per step. L2 because the expert's short bursts (4 steps at full speed) are timed ambiguously
-//   from one frame: L1's conditional median is then 0, L2's mean moves the arm the right way.
+//   the folder ships the trained one.
+// - `train decoder --joint --out DIR`: the decoder and the policy fine-tuned together (UniVLA's
+//   downstream fine-tuning), the latent-token cross-entropy kept beside the action loss, into a
+//   new models folder with that robot's decoder only (the policy changed under the others).
+//   Continuous actions: L2 (--loss l1 for L1) on actions scaled to [-1, 1] by their 1st/99th
+//   percentiles (kept in the decoder); discrete ones: cross-entropy per step. L2 because the
+//   expert's short bursts (4 steps at full speed) are timed ambiguously from one frame: L1's
+//   conditional median is then 0, L2's mean moves the arm the right way.
 
 #include <cstdio>
 #include <filesystem>
@@ -44,7 +48,9 @@ struct TrainActionsOptions {
   double fraction = 1.0;
   bool proprio = true;          // the head reads the robot's proprioception when its demos have it
   bool spatial = true;          // and a linear read-out of all visual embeddings
-  bool train_backbone = false;  // bc: the backbone learns with the head, from frames
+  bool joint = false;           // decoder: the policy learns with it, the token loss kept
+  double token_weight = 1.0;    // joint: weight of the latent-token cross-entropy
+  bool train_backbone = false;  // bc and joint: the backbone learns with the head, from frames
   int64_t shift = 8;            // and frames are shifted by up to this many pixels in training
   std::string loss = "l2";  // continuous actions: l2 or l1 on the scaled chunk (l2 measured better)
   int64_t hidden = 128;
@@ -76,13 +82,27 @@ torch::Tensor PinnedHistory(const torch::Tensor& step, int64_t k, int64_t n) {
 int Run(const TrainActionsOptions& o) {
   const std::string verb = o.bc ? "train bc" : "train decoder";
   Validate(verb, o.loop);
+  const bool trains_trunk = o.bc || o.joint;
+  if (!o.bc && !o.joint && o.train_backbone)
+    throw core::ConfigError(verb, "--train-backbone", "on",
+                            "needs --joint: a frozen policy keeps the backbone it was trained on");
+  if (o.joint && o.loop.out.empty())
+    throw core::ConfigError(verb, "--out", "", "names the models folder --joint writes");
+  if (!o.joint && !o.bc && !o.loop.out.empty())
+    throw core::ConfigError(verb, "--out", o.loop.out, "is for --joint; a decoder joins --models");
+  if (o.joint && !(o.token_weight >= 0))
+    throw core::ConfigError(verb, "--token-weight", std::to_string(o.token_weight), "must be >= 0");
   const sdk::EmbodimentSpec spec = sdk::LoadEmbodimentSpec(o.embodiment);
   if (spec.kind == sdk::EmbodimentKind::kVideoOnly)
     throw core::ConfigError(verb, "--embodiment", o.embodiment, "records no actions to learn");
   learning::lam::UseThreadsFor(learning::lam::ComputePhase::kTransformer, o.loop.threads);
   torch::manual_seed(o.loop.seed);
-  const fs::path out(o.bc ? o.loop.out : o.models);
-  const fs::path dir = out / "training" / ((o.bc ? "bc_" : "decoder_") + spec.name);
+  const fs::path out(trains_trunk ? o.loop.out : o.models);
+  const fs::path dir = out / "training" /
+                       ((o.bc      ? "bc_"
+                         : o.joint ? "joint_"
+                                   : "decoder_") +
+                        spec.name);
   pol::ModelManifest m;
   if (o.bc) {
     if (o.backbone.empty()) throw core::ConfigError(verb, "--backbone", "", "names backbone.pt");
@@ -93,12 +113,28 @@ int Run(const TrainActionsOptions& o) {
     m = pol::ReadManifest(o.models);
     if (!m.trained)
       throw core::ConfigError(verb, "--models", o.models, "holds an untrained (seeded) policy");
+    if (o.joint && fs::exists(out) && fs::equivalent(out, o.models))
+      throw core::ConfigError(verb, "--out", o.loop.out, "must differ from --models");
+    if (o.joint && fs::exists(out / "manifest.yaml") && !o.loop.resume && !o.loop.force)
+      throw core::ConfigError(verb, "--out", o.loop.out,
+                              "is a models folder already; give --resume or --force");
   }
+  const pol::ModelManifest source = m;
   const bool resuming = PrepareOut(verb, dir, o.loop.resume, o.loop.force);
   m.dir = out.string();
   if (o.bc) {
     fs::copy_file(o.backbone, out / m.backbone, fs::copy_options::overwrite_existing);
     learning::lam::WordTokenizer::Build(InstructionTexts()).Save(m.Path(m.words));
+  }
+  if (o.joint) {
+    if (!resuming) {
+      constexpr auto kOver = fs::copy_options::overwrite_existing;
+      for (const std::string& f : {m.backbone, m.policy, m.words})
+        fs::copy_file(source.Path(f), m.Path(f), kOver);
+      if (fs::is_directory(source.Path("lam")))
+        fs::copy(source.Path("lam"), m.Path("lam"), kOver | fs::copy_options::recursive);
+    }
+    m.decoders.clear();  // the others were trained on the policy this run changes
   }
   const auto words = learning::lam::WordTokenizer::Load(m.Path(m.words));
   std::string backbone_id = learning::BackboneId(m.Path(m.backbone));
@@ -138,13 +174,13 @@ int Run(const TrainActionsOptions& o) {
     trunk = resuming ? pol::LoadPolicy((dir / "trunk.pt").string()) : pol::LatentPolicy(po);
     trunk->PinTokensToZero();
   } else {
-    trunk = pol::LoadPolicy(m.Path(m.policy));
+    trunk = pol::LoadPolicy(o.joint && resuming ? (dir / "trunk.pt").string() : m.Path(m.policy));
   }
   const int64_t n = trunk->options().num_tokens, p = trunk->options().num_patches;
   // The runner's history interval (sdk::TokenHistory), which BC's pinned history mirrors.
   const int64_t history_k = spec.FrameInterval(m.history_window_s);
   torch::Tensor visual, action;  // frozen trunk: S x P x d and S x N x d, fp16 as on the wire
-  if (!o.bc) {
+  if (!trains_trunk) {
     torch::NoGradGuard no_grad;
     core::Progress progress("policy states", data.num_steps());
     std::vector<torch::Tensor> vs, as;
@@ -186,37 +222,57 @@ int Run(const TrainActionsOptions& o) {
     decoder->SetProprioStats(pf.mean(0), pf.std(0));
   }
   std::vector<torch::Tensor> params = decoder->parameters();
-  if (o.bc)
+  if (trains_trunk)
     for (const auto& t : trunk->parameters())
       if (t.requires_grad()) params.push_back(t);
   for (const auto& t : backbone.parameters()) params.push_back(t);
   TrainLoop loop(verb + " " + spec.name, dir, o.loop, params, resuming);
 
-  auto forward = [&](const std::vector<int64_t>& ids, const pol::StepBatch& b) {
-    if (!o.bc) {
+  // Joint: teacher-forced on the labels in training (`logits` for the token loss); on the
+  // greedy tokens in validation, as served.
+  auto forward = [&](const std::vector<int64_t>& ids, const pol::StepBatch& b,
+                     torch::Tensor* logits = nullptr) {
+    if (!trains_trunk) {
       const torch::Tensor t = torch::tensor(ids);
       return decoder->forward(visual.index_select(0, t).to(torch::kFloat),
                               action.index_select(0, t).to(torch::kFloat), b.proprio);
     }
     const torch::Tensor features = backbone.Features(b);
     const int64_t rows = features.size(0);
-    const pol::PolicyOutput y =
-        trunk->Export(features, b.words, PinnedHistory(b.step, history_k, n),
-                      torch::zeros({rows, n}, torch::kLong));
+    pol::PolicyOutput y;
+    if (o.bc) {
+      y = trunk->Export(features, b.words, PinnedHistory(b.step, history_k, n),
+                        torch::zeros({rows, n}, torch::kLong));
+    } else {
+      const torch::Tensor tokens =
+          logits ? b.tokens
+                 : trunk->Generate(features, b.words, b.history, {.temperature = 0}).tokens;
+      y = trunk->Export(features, b.words, b.history, tokens, logits);
+    }
     return decoder->forward(y.visual_embeddings, y.action_embeddings, b.proprio);
   };
   const std::vector<int64_t> val = FirstSteps(data.val_steps());
   LoopHooks hooks;
   hooks.train_columns = {"loss"};
+  if (o.joint) hooks.train_columns.push_back("token_cross_entropy");
   hooks.val_columns = {spec.discrete() ? "val_cross_entropy" : "val_l1",
                        spec.discrete() ? "val_accuracy" : "val_l1_first_step"};
   hooks.step = [&] {
     const std::vector<int64_t> ids = data.SampleTrain(o.loop.batch);
     const pol::StepBatch b = data.Gather(ids);
-    const torch::Tensor loss = ActionLoss(forward(ids, b), Target(b.chunk, decoder),
-                                          spec.discrete(), torch::Reduction::Mean, o.loss);
+    torch::Tensor logits;
+    torch::Tensor loss =
+        ActionLoss(forward(ids, b, o.joint ? &logits : nullptr), Target(b.chunk, decoder),
+                   spec.discrete(), torch::Reduction::Mean, o.loss);
+    std::vector<double> row;
+    if (o.joint) {
+      const torch::Tensor ce = torch::cross_entropy_loss(logits.flatten(0, 1), b.tokens.flatten());
+      loss = loss + o.token_weight * ce;
+      row.push_back(ce.item<double>());
+    }
     loss.backward();
-    return std::vector<double>{loss.item<double>()};
+    row.insert(row.begin(), loss.item<double>());
+    return row;
   };
   hooks.validate = [&]() -> std::vector<double> {
     if (val.empty()) return {0, 0};
@@ -238,7 +294,7 @@ int Run(const TrainActionsOptions& o) {
   };
   hooks.save = [&](const fs::path& path) {
     dec::SaveDecoder(decoder, path.string());
-    if (o.bc) pol::SavePolicy(trunk, (path.parent_path() / "trunk.pt").string());
+    if (trains_trunk) pol::SavePolicy(trunk, (path.parent_path() / "trunk.pt").string());
     backbone.Save((path.parent_path() / "backbone.pt").string());
   };
   hooks.train_mode = [&] { decoder->train(), trunk->train(), backbone.Train(true); };
@@ -251,6 +307,13 @@ int Run(const TrainActionsOptions& o) {
   if (backbone.on()) {
     backbone.Save(m.Path(m.backbone));
     backbone_id = learning::BackboneId(m.Path(m.backbone));
+  }
+  if (o.joint) {
+    pol::SavePolicy(trunk, m.Path(m.policy));
+    m.version = source.version + "-joint-" + spec.name;
+    m.note = "the policy of " + source.dir + " fine-tuned with " + spec.name +
+             "'s decoder by `anyact train decoder --joint` (decoders/" + spec.name +
+             ".yaml); only that robot's decoder fits it";
   }
   if (o.bc) {
     pol::SavePolicy(trunk, m.Path(m.policy));
@@ -268,6 +331,9 @@ int Run(const TrainActionsOptions& o) {
   r.settings.emplace_back("proprio_dim", std::to_string(d.proprio_dim));
   r.settings.emplace_back("spatial_readout", d.num_visual > 0 ? "yes" : "no");
   if (!spec.discrete()) r.settings.emplace_back("loss", o.loss);
+  if (o.joint)
+    r.settings.emplace_back("joint",
+                            "policy fine-tuned, token weight " + std::to_string(o.token_weight));
   r.settings.emplace_back("backbone", backbone.on()
                                           ? "trained here, shift " + std::to_string(o.shift)
                                           : std::string("frozen"));
@@ -307,9 +373,19 @@ void RegisterTrainActions(CLI::App* train) {
   auto* sub =
       train->add_subcommand("decoder", "Train a robot's action decoder on the frozen policy");
   AddCommon(sub, o.get());
-  sub->add_option("--models", o->models, "the models folder of `train policy`; written in place")
+  sub->add_option("--models", o->models,
+                  "the models folder of `train policy`; written in place, unless --joint")
       ->required()
       ->check(CLI::ExistingDirectory);
+  sub->add_flag("--joint", o->joint,
+                "fine-tune the policy with the decoder, keeping the latent-token loss");
+  sub->add_option("--out", o->loop.out, "with --joint: the new models folder to write");
+  sub->add_option("--token-weight", o->token_weight, "with --joint: the token loss's weight")
+      ->capture_default_str();
+  sub->add_flag("--train-backbone", o->train_backbone,
+                "with --joint: the backbone learns too, from frames (the folder ships it)");
+  sub->add_option("--shift", o->shift, "with --train-backbone: random shifts of up to this many px")
+      ->capture_default_str();
   SetAction(sub, [o] { return Run(*o); });
 
   auto b = std::make_shared<TrainActionsOptions>();

@@ -147,9 +147,12 @@ PolicyOutput LatentPolicyImpl::Generate(const torch::Tensor& features, const tor
 }
 
 PolicyOutput LatentPolicyImpl::Export(const torch::Tensor& features, const torch::Tensor& words,
-                                      const torch::Tensor& history, const torch::Tensor& tokens) {
+                                      const torch::Tensor& history, const torch::Tensor& tokens,
+                                      torch::Tensor* logits) {
   const torch::Tensor h = Hidden(features, words, history, ActionInputs(tokens));
-  return {tokens, h.slice(1, h.size(1) - options_.num_tokens), h.slice(1, 0, options_.num_patches)};
+  const torch::Tensor actions = h.slice(1, h.size(1) - options_.num_tokens);
+  if (logits) *logits = head_(actions);
+  return {tokens, actions, h.slice(1, 0, options_.num_patches)};
 }
 
 void LatentPolicyImpl::PinTokensToZero() {

@@ -56,8 +56,10 @@ class LatentPolicyImpl : public torch::nn::Module {
                         std::vector<torch::Generator>* generators = nullptr);
   // The states Generate exports once it has chosen `tokens` (B x N), with gradient: how decoders
   // train through the policy. Generate's embeddings equal Export(..., Generate(...).tokens).
+  // With `logits`, also Logits(..., tokens) from the same pass (joint training's token loss).
   PolicyOutput Export(const torch::Tensor& features, const torch::Tensor& words,
-                      const torch::Tensor& history, const torch::Tensor& tokens);
+                      const torch::Tensor& history, const torch::Tensor& tokens,
+                      torch::Tensor* logits = nullptr);
   // Direct BC's trunk: the token head always answers code 0, at any temperature, so the exported
   // states depend on the observation alone and training sees what serving sees.
   void PinTokensToZero();

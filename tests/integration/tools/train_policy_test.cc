@@ -1,5 +1,6 @@
 // The policy verbs end to end as a user runs them, at toy size: `features`, `train policy`,
-// `train decoder`, `train bc` into models folders that `eval offline` and `eval open-loop` run;
+// `train decoder` (frozen and --joint), `train bc` into models folders that `eval offline` and
+// `eval open-loop` run;
 // resume, no silent overwrite, and clear refusals for a cache from another backbone and for
 // unlabelled data.
 
@@ -169,6 +170,61 @@ TEST_F(TrainPolicyTest, DirectBcNeedsNoLabelsAndServesLikeAnyModelsFolder) {
                  "--tasks", "0", "--max-steps", "14"}),
             0)
       << ReadFile(last_log_);
+}
+
+// --joint: policy, backbone and decoder learn together into a new folder, and the source stays as
+// it was.
+TEST_F(TrainPolicyTest, JointFineTuningWritesANewFolderAndLeavesTheSourceAlone) {
+  const std::string src = dir_ + "/joint_src", out = dir_ + "/joint";
+  ASSERT_EQ(
+      Run(Loop({"train", "policy", "--lam", dir_ + "/s2", "--data", Data(), "--out", src}, "3")), 0)
+      << ReadFile(last_log_);
+  ASSERT_EQ(
+      Run(Loop({"train", "decoder", "--models", src, "--embodiment", "arm7", "--data", Data()},
+               "2")),
+      0)
+      << ReadFile(last_log_);
+  const std::string policy = ReadFile(src + "/policy.pt"),
+                    backbone = ReadFile(src + "/backbone.pt");
+  const std::vector<std::string> joint = {
+      "train",  "decoder", "--models", src, "--embodiment", "arm7",
+      "--data", Data(),    "--out",    out, "--joint",      "--train-backbone"};
+  ASSERT_EQ(Run(Loop(joint, "4")), 0) << ReadFile(last_log_);
+  EXPECT_EQ(ReadFile(src + "/policy.pt"), policy);
+  EXPECT_EQ(ReadFile(src + "/backbone.pt"), backbone);
+  EXPECT_NE(ReadFile(out + "/policy.pt"), policy);
+  EXPECT_NE(ReadFile(out + "/backbone.pt"), backbone);
+  const std::string manifest = ReadFile(out + "/manifest.yaml");
+  EXPECT_NE(manifest.find("-joint-arm7"), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("arm7: decoders/arm7.pt"), std::string::npos) << manifest;
+  EXPECT_NE(ReadFile(out + "/decoders/arm7.yaml").find("joint: policy fine-tuned"),
+            std::string::npos);
+  EXPECT_NE(ReadFile(out + "/training/joint_arm7/losses.csv").find("token_cross_entropy"),
+            std::string::npos);
+  // No silent overwrite; --resume continues the policy, backbone and decoder together.
+  EXPECT_NE(Run(Loop(joint, "6")), 0);
+  EXPECT_NE(ReadFile(last_log_).find("--resume"), std::string::npos) << ReadFile(last_log_);
+  std::vector<std::string> resume = joint;
+  resume.push_back("--resume");
+  const std::string after4 = ReadFile(out + "/policy.pt");
+  ASSERT_EQ(Run(Loop(resume, "6")), 0) << ReadFile(last_log_);
+  EXPECT_NE(ReadFile(last_log_).find("from step 4 of 6"), std::string::npos) << ReadFile(last_log_);
+  EXPECT_NE(ReadFile(out + "/policy.pt"), after4);
+  ASSERT_EQ(Run({"eval", "offline", "--models", out, "--embodiment", "arm7", "--suite", "spatial",
+                 "--tasks", "0", "--max-steps", "14"}),
+            0)
+      << ReadFile(last_log_);
+  // Refusals name the option: the source as --out, no --out, a backbone under a frozen policy.
+  for (const auto& [args, option] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"--out", src, "--joint", "--force"}, "--out"},
+           {{"--joint"}, "--out"},
+           {{"--train-backbone"}, "--train-backbone"}}) {
+    std::vector<std::string> a = {"train",        "decoder", "--models", src,
+                                  "--embodiment", "arm7",    "--data",   Data()};
+    a.insert(a.end(), args.begin(), args.end());
+    EXPECT_NE(Run(Loop(a, "2")), 0) << option;
+    EXPECT_NE(ReadFile(last_log_).find(option), std::string::npos) << ReadFile(last_log_);
+  }
 }
 
 // --train-backbone: the backbone learns from frames (no cache needed) and the folder ships it.

@@ -41,6 +41,18 @@ TEST(LatentPolicyTest, ExportGivesTheStatesGenerateServes) {
                                p->Export(x.features, x.words, x.history, other).action_embeddings));
 }
 
+TEST(LatentPolicyTest, ExportsLogitsAreTheTeacherForcedLogitsOfItsTokens) {
+  // Joint training takes the token loss from Export's pass: it must be Logits' loss.
+  torch::manual_seed(4);
+  LatentPolicy p(Tiny());
+  p->eval();
+  const Inputs x = Batch(2);
+  const torch::Tensor tokens = torch::tensor({{3, 1, 4, 1}, {5, 9, 2, 6}}, torch::kLong);
+  torch::Tensor logits;
+  p->Export(x.features, x.words, x.history, tokens, &logits);
+  EXPECT_TRUE(torch::allclose(logits, p->Logits(x.features, x.words, x.history, tokens)));
+}
+
 TEST(LatentPolicyTest, TeacherForcedLogitsPredictEachTokenFromTheOnesBefore) {
   torch::manual_seed(2);
   LatentPolicy p(Tiny());
