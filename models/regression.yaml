@@ -18,7 +18,8 @@ checks:
      episodes: 12, successes: 4, slack: 1}
   - {models: default, embodiment: arm7, args: [--suite, spatial, --trials, "10"],
      episodes: 100, successes: 30, slack: 5, slow: true}
+  # Direct BC with its backbone trained end to end (train bc --train-backbone, L2, 4000 steps).
   - {models: bc_arm7, embodiment: arm7, args: [--suite, spatial, --trials, "1"],
-     episodes: 10, successes: 3, slack: 1}
+     episodes: 10, successes: 7, slack: 1}
   - {models: bc_arm7, embodiment: arm7, args: [--suite, spatial, --trials, "10"],
-     episodes: 100, successes: 28, slack: 5, slow: true}
+     episodes: 100, successes: 63, slack: 5, slow: true}

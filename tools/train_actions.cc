@@ -318,7 +318,8 @@ int Run(const TrainActionsOptions& o) {
   if (o.bc) {
     pol::SavePolicy(trunk, m.Path(m.policy));
     m.trained = true, m.seed = o.loop.seed;
-    m.version = "bc-" + spec.name + "-s" + std::to_string(o.loop.seed);
+    m.version = "bc-" + spec.name + "-s" + std::to_string(o.loop.seed) + "-" +
+                std::to_string(o.loop.steps) + (backbone.on() ? "-e2e" : "");
     m.note = "direct behaviour cloning by `anyact train bc` (bc_" + spec.name +
              ".yaml): its latent tokens are always 0 and carry nothing";
   }

@@ -1,14 +1,14 @@
 # written by anyact; how this model was made and what it measured
 kind: bc
-command: /tmp/bin/anyact8 train bc --embodiment arm7 --backbone runs/session18/train/lam_s1/backbone.pt --data runs/session18/data/arm7_spatial.h5 --out runs/session19/bc_k --steps 1500 --warmup 100 --lr 1e-3 --threads 2
-git_revision: 3f57ad666597-dirty
+command: /tmp/bin/anyact train bc --embodiment arm7 --backbone runs/session18/train/lam_s1/backbone.pt --data runs/session18/data/arm7_spatial.h5 --out runs/session19/bc_e2e_l2 --steps 4000 --warmup 100 --lr 1e-3 --threads 2 --train-backbone --resume
+git_revision: a40f696b493e-dirty
 seed: 1
-steps: 1500
-wall_s: 1515.3433100909999
+steps: 4000
+wall_s: 582.810314662
 data:
   - /work/main/runs/session18/data/arm7_spatial.h5
 settings:
-  steps: 1500
+  steps: 4000
   batch: 64
   lr: 0.001
   warmup: 100
@@ -21,8 +21,8 @@ settings:
   proprio_dim: 8
   spatial_readout: yes
   loss: l2
-  backbone: frozen
-  backbone_id: 025aba1f2b3e7c4b
+  backbone: trained here, shift 8
+  backbone_id: 467113f554033413
 metrics:
-  val_l1: 0.10795845558707705
-  val_l1_first_step: 0.09100533767131716
+  val_l1: 0.093624211515641459
+  val_l1_first_step: 0.078898878911411369
