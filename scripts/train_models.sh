@@ -20,7 +20,10 @@ BC_OUT=${BC_OUT:-$WORK/bc_arm7}
 LAM="--model-dim 64 --blocks 2 --heads 4 --batch 32"
 POLICY_STEPS=${POLICY_STEPS:-3000}
 DECODER="--steps ${DECODER_STEPS:-3000} --warmup 100 --lr 1e-3"
-BC="--steps ${BC_STEPS:-1500} --warmup 100 --lr 1e-3"
+# arm7's decoder: 30000 steps took it from 30% (3000 steps) to 74% on Spatial (docs/policy.md).
+ARM7_DECODER="--steps ${ARM7_DECODER_STEPS:-30000} --warmup 300 --lr 1e-3"
+# BC learns its backbone end to end (63% on Spatial; 28% with the frozen backbone at 1500 steps).
+BC="--steps ${BC_STEPS:-4000} --warmup 100 --lr 1e-3 --train-backbone"
 mkdir -p "$WORK/data" "$WORK/done"
 
 stage() {
@@ -58,8 +61,8 @@ stage features "$B" features --backbone "$WORK/lam_s2/backbone.pt" --data "$ARM7
 stage label "$B" label --lam "$WORK/lam_s2" --data "$ARM7" "$ARM6" "$NAV" "$DD"
 stage policy "$B" train policy --lam "$WORK/lam_s2" --data "$ARM7" --out "$OUT" \
   --steps "$POLICY_STEPS" --threads 1 --resume
-stage decoder_arm7 "$B" train decoder --models "$OUT" --embodiment arm7 --data "$ARM7" $DECODER \
-  --threads 1 --resume
+stage decoder_arm7 "$B" train decoder --models "$OUT" --embodiment arm7 --data "$ARM7" \
+  $ARM7_DECODER --threads 2 --resume
 stage decoder_arm6 "$B" train decoder --models "$OUT" --embodiment arm6 --data "$ARM6" $DECODER \
   --threads 1 --resume
 stage decoder_nav "$B" train decoder --models "$OUT" --embodiment planar_nav --data "$NAV" \
@@ -72,6 +75,6 @@ ship_lam() {
 }
 stage lam_in_models ship_lam
 stage bc_arm7 "$B" train bc --embodiment arm7 --backbone "$WORK/lam_s2/backbone.pt" \
-  --data "$ARM7" --out "$BC_OUT" $BC --threads 1 --resume
+  --data "$ARM7" --out "$BC_OUT" $BC --threads 2 --resume
 echo "== wall time per stage:"
 for f in "$WORK"/done/*; do echo "$(basename "$f"): $(cat "$f")"; done
