@@ -6,9 +6,8 @@
 checks:
   - {models: default, embodiment: arm7, args: [--suite, spatial, --trials, "1"],
      episodes: 10, successes: 8, slack: 1}
-  # arm6's one task it mostly solves (turn on the stove), so the check has room to fail.
-  - {models: default, embodiment: arm6, args: [--suite, goal, --tasks, "7", --trials, "5"],
-     episodes: 5, successes: 4, slack: 1}
+  - {models: default, embodiment: arm6, args: [--suite, goal, --trials, "1"],
+     episodes: 10, successes: 5, slack: 1}
   - {models: default, embodiment: planar_nav,
      args: [--nav, val_unseen, --nav-scale, "0.05", --trials, "12", --oracle-stop],
      episodes: 12, successes: 3, slack: 1}
@@ -19,6 +18,8 @@ checks:
   - {models: default, embodiment: arm7, args: [--suite, spatial, --trials, "10"],
      episodes: 100, successes: 74, slack: 5, slow: true}
   # Direct BC with its backbone trained end to end (train bc --train-backbone, L2, 4000 steps).
+  - {models: default, embodiment: arm6, args: [--suite, goal, --trials, "10"],
+     episodes: 100, successes: 41, slack: 5, slow: true}
   - {models: bc_arm7, embodiment: arm7, args: [--suite, spatial, --trials, "1"],
      episodes: 10, successes: 7, slack: 1}
   - {models: bc_arm7, embodiment: arm7, args: [--suite, spatial, --trials, "10"],
