@@ -20,8 +20,9 @@ BC_OUT=${BC_OUT:-$WORK/bc_arm7}
 LAM="--model-dim 64 --blocks 2 --heads 4 --batch 32"
 POLICY_STEPS=${POLICY_STEPS:-3000}
 DECODER="--steps ${DECODER_STEPS:-3000} --warmup 100 --lr 1e-3"
-# arm7's decoder: 30000 steps took it from 30% (3000 steps) to 74% on Spatial (docs/policy.md).
-ARM7_DECODER="--steps ${ARM7_DECODER_STEPS:-30000} --warmup 300 --lr 1e-3"
+# The arms' decoders: 30000 steps instead of 3000 took arm7 from 30% to 74% on Spatial and arm6
+# from 12% to 41% on Goal (docs/policy.md).
+ARM_DECODER="--steps ${ARM_DECODER_STEPS:-30000} --warmup 300 --lr 1e-3"
 # BC learns its backbone end to end (63% on Spatial; 28% with the frozen backbone at 1500 steps).
 BC="--steps ${BC_STEPS:-4000} --warmup 100 --lr 1e-3 --train-backbone"
 mkdir -p "$WORK/data" "$WORK/done"
@@ -62,9 +63,9 @@ stage label "$B" label --lam "$WORK/lam_s2" --data "$ARM7" "$ARM6" "$NAV" "$DD"
 stage policy "$B" train policy --lam "$WORK/lam_s2" --data "$ARM7" --out "$OUT" \
   --steps "$POLICY_STEPS" --threads 1 --resume
 stage decoder_arm7 "$B" train decoder --models "$OUT" --embodiment arm7 --data "$ARM7" \
-  $ARM7_DECODER --threads 2 --resume
-stage decoder_arm6 "$B" train decoder --models "$OUT" --embodiment arm6 --data "$ARM6" $DECODER \
-  --threads 1 --resume
+  $ARM_DECODER --threads 2 --resume
+stage decoder_arm6 "$B" train decoder --models "$OUT" --embodiment arm6 --data "$ARM6" \
+  $ARM_DECODER --threads 2 --resume
 stage decoder_nav "$B" train decoder --models "$OUT" --embodiment planar_nav --data "$NAV" \
   $DECODER --threads 1 --resume
 stage decoder_diff_drive "$B" train decoder --models "$OUT" --embodiment diff_drive --data "$DD" \
