@@ -19,7 +19,8 @@ OUT=${OUT:-$WORK/models}
 BC_OUT=${BC_OUT:-$WORK/bc_arm7}
 LAM="--model-dim 64 --blocks 2 --heads 4 --batch 32"
 POLICY_STEPS=${POLICY_STEPS:-3000}
-DECODER="--steps ${DECODER_STEPS:-3000} --warmup 100 --lr 1e-3"
+# The navigating robots' decoders: 20000 steps (3000 before; docs/policy.md has both).
+NAV_DECODER="--steps ${NAV_DECODER_STEPS:-20000} --warmup 300 --lr 1e-3"
 # The arms' decoders: 30000 steps instead of 3000 took arm7 from 30% to 74% on Spatial and arm6
 # from 12% to 41% on Goal (docs/policy.md).
 ARM_DECODER="--steps ${ARM_DECODER_STEPS:-30000} --warmup 300 --lr 1e-3"
@@ -67,9 +68,9 @@ stage decoder_arm7 "$B" train decoder --models "$OUT" --embodiment arm7 --data "
 stage decoder_arm6 "$B" train decoder --models "$OUT" --embodiment arm6 --data "$ARM6" \
   $ARM_DECODER --threads 2 --resume
 stage decoder_nav "$B" train decoder --models "$OUT" --embodiment planar_nav --data "$NAV" \
-  $DECODER --threads 1 --resume
+  $NAV_DECODER --threads 1 --resume
 stage decoder_diff_drive "$B" train decoder --models "$OUT" --embodiment diff_drive --data "$DD" \
-  $DECODER --threads 1 --resume
+  $NAV_DECODER --threads 1 --resume
 ship_lam() {
   mkdir -p "$OUT/lam"
   cp "$WORK"/lam_s2/{lam.pt,backbone.pt,vocab.txt,train_config.yaml} "$OUT/lam/"
