@@ -311,6 +311,27 @@ TEST(FaultsTest, ClientKilledMidEpisodeOthersFinish) {
   EXPECT_TRUE(LogHas(dir + "/server.log", "requests served")) << ReadFile(dir + "/server.log");
 }
 
+// Episodes of one step each, back to back, all on Fast DDS: every instruction differs in length
+// from the last. Fast DDS's fixed_string kept a longer instruction's tail, so a shorter one failed
+// to serialize and the robot held forever on its 4th episode.
+TEST(FaultsTest, OneStepEpisodesBackToBackAllFinishOnFastDds) {
+  const uint32_t domain = testing::TestDomain(75);
+  const std::string dir = CaseDir("one_step");
+  Observer observer(Vendor::kFastDds, domain);
+  auto server = StartServer("fastdds", domain, dir + "/server.log");
+  auto nav = StartClient(
+      "planar_nav", "fastdds", domain,
+      {"--nav", "val_unseen", "--nav-scale", "0.01", "--trials", "12", "--max-steps", "1"},
+      dir + "/nav.log");
+  EXPECT_TRUE(WaitUntil(120s, [&] { return observer.Ends(kNav) == 12; }))
+      << observer.Summary() << "\n"
+      << ReadFile(dir + "/nav.log") << ReadFile(dir + "/server.log");
+  EXPECT_EQ(nav.Wait(30s), 0) << ReadFile(dir + "/nav.log");
+  EXPECT_FALSE(LogHas(dir + "/nav.log", "write failed")) << ReadFile(dir + "/nav.log");
+  server.Signal(SIGTERM);
+  EXPECT_EQ(server.Wait(30s), 0) << ReadFile(dir + "/server.log");
+}
+
 // Replies injected by this process for every request the robot sends, while that request is
 // outstanding: the same robot's id with an older request id, with another step, and another
 // robot's id with the outstanding request's exact ids. None may be executed: no ActionChunk for
