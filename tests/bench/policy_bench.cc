@@ -1,10 +1,12 @@
 // Inference cost of the models a server and its clients run, at the shipped sizes (seeded
 // weights: the cost does not depend on their values): the backbone on one 128 px frame, the
 // policy's greedy generation at batch 1, 4, 8 and 16, and each robot's decoder on one reply.
-// One thread, the server's default. Run: build/bench/policy_bench
+// One thread, the server's default, and the allocator settings every anyact verb runs with.
+// Run: build/bench/policy_bench
 
 #include <benchmark/benchmark.h>
 
+#include "core/allocator.h"
 #include "embodiments/sdk/embodiment_spec.h"
 #include "learning/decoders/latent_decoder.h"
 #include "learning/lam/patch_backbone.h"
@@ -68,4 +70,11 @@ BENCHMARK(BM_Decoder)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 }  // namespace
 }  // namespace anyact::learning
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  anyact::core::KeepFreedMemory();  // as `anyact serve` and `anyact client` run
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
