@@ -8,5 +8,6 @@ add_library(anyact_lam STATIC frame_pairs.cc vector_quantizer.cc patch_backbone.
   token_probe.cc probe_fit.cc policy_probe.cc lam_folder.cc latent_labeler.cc
   torch_threads.cc code_usage.cc lr_schedule.cc)
 target_include_directories(anyact_lam PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(anyact_lam PUBLIC anyact_core anyact_datasets ${TORCH_LIBRARIES} PRIVATE yaml-cpp)
+target_link_libraries(anyact_lam PUBLIC anyact_core anyact_datasets ${TORCH_LIBRARIES}
+  PRIVATE anyact_embodiment_spec yaml-cpp)
 anyact_warnings(anyact_lam)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "embodiments/sdk/embodiment_spec.h"
 
 namespace anyact::learning::lam {
 
@@ -38,7 +39,8 @@ std::vector<FramePair> SampleFramePairs(int num_frames, int k, int stride) {
 }
 
 FrameClock ClockForEmbodiment(const std::string& embodiment, double control_rate_hz) {
-  if (embodiment == "planar_nav") return FrameClock::Discrete();
+  if (embodiments::sdk::LoadEmbodimentSpec(embodiment, "embodiment").discrete())
+    return FrameClock::Discrete();
   return FrameClock::Continuous(control_rate_hz);
 }
 

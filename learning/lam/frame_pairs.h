@@ -41,8 +41,9 @@ int FrameInterval(const FrameClock& clock, int num_frames, const FramePairParams
 // Every (t, t + k) with t = 0, stride, 2 * stride, ... and t + k < num_frames.
 std::vector<FramePair> SampleFramePairs(int num_frames, int k, int stride = 1);
 
-// The clock of a dataset's embodiment: discrete for the navigation agent ("planar_nav"),
-// continuous at control_rate_hz otherwise.
+// The clock of a dataset's embodiment, from its spec.yaml: discrete when its actions are (a step
+// is an event, as planar_nav's moves), continuous at control_rate_hz otherwise. Throws
+// core::ConfigError naming an embodiment without a spec.
 FrameClock ClockForEmbodiment(const std::string& embodiment, double control_rate_hz);
 
 }  // namespace anyact::learning::lam

@@ -39,8 +39,11 @@ TEST(FrameIntervalTest, NavigationAgentCountsSteps) {
   ASSERT_EQ(pairs.size(), 18u);  // t = 0, 2, ..., 34
   EXPECT_EQ(pairs[1], (FramePair{2, 6}));
   EXPECT_EQ(pairs.back(), (FramePair{34, 38}));
-  // An arm keeps its wall clock.
+  // An arm keeps its wall clock, and so does a navigating robot with continuous actions.
   EXPECT_FALSE(ClockForEmbodiment("arm7", 20).discrete);
+  EXPECT_FALSE(ClockForEmbodiment("diff_drive", 5).discrete);
+  // An embodiment without a spec is refused, not given a clock by guess.
+  EXPECT_THROW(ClockForEmbodiment("no_such_robot", 20), core::ConfigError);
 }
 
 TEST(FrameIntervalTest, ClampedToTheEpisode) {
