@@ -9,10 +9,10 @@
 // - `train decoder --joint --out DIR`: the decoder and the policy fine-tuned together (UniVLA's
 //   downstream fine-tuning), the latent-token cross-entropy kept beside the action loss, into a
 //   new models folder with that robot's decoder only (the policy changed under the others).
-//   Continuous actions: L2 (--loss l1 for L1) on actions scaled to [-1, 1] by their 1st/99th
-//   percentiles (kept in the decoder); discrete ones: cross-entropy per step. L2 because the
-//   expert's short bursts (4 steps at full speed) are timed ambiguously from one frame: L1's
-//   conditional median is then 0, L2's mean moves the arm the right way.
+// In every mode, continuous actions: L2 (--loss l1 for L1) on actions scaled to [-1, 1] by their
+// 1st/99th percentiles (kept in the decoder); discrete ones: cross-entropy per step. L2 because
+// the expert's short bursts (4 steps at full speed) are timed ambiguously from one frame: L1's
+// conditional median is then 0, L2's mean moves the arm the right way.
 
 #include <cstdio>
 #include <filesystem>
@@ -365,6 +365,11 @@ void AddCommon(CLI::App* sub, TrainActionsOptions* o) {
                 "attention pooling only, no linear read-out of all visual embeddings");
   sub->add_flag("!--no-proprio", o->proprio,
                 "the head ignores the robot's proprioception (default: reads it when recorded)");
+  sub->add_flag("--train-backbone", o->train_backbone,
+                "bc, or decoder with --joint: the backbone learns too, from frames (the folder "
+                "ships the trained one)");
+  sub->add_option("--shift", o->shift, "with --train-backbone: random shifts of up to this many px")
+      ->capture_default_str();
 }
 
 }  // namespace
@@ -383,10 +388,6 @@ void RegisterTrainActions(CLI::App* train) {
   sub->add_option("--out", o->loop.out, "with --joint: the new models folder to write");
   sub->add_option("--token-weight", o->token_weight, "with --joint: the token loss's weight")
       ->capture_default_str();
-  sub->add_flag("--train-backbone", o->train_backbone,
-                "with --joint: the backbone learns too, from frames (the folder ships it)");
-  sub->add_option("--shift", o->shift, "with --train-backbone: random shifts of up to this many px")
-      ->capture_default_str();
   SetAction(sub, [o] { return Run(*o); });
 
   auto b = std::make_shared<TrainActionsOptions>();
@@ -397,10 +398,6 @@ void RegisterTrainActions(CLI::App* train) {
   bc->add_option("--backbone", b->backbone, "the frozen backbone (a LAM's or models' backbone.pt)")
       ->required()
       ->check(CLI::ExistingFile);
-  bc->add_flag("--train-backbone", b->train_backbone,
-               "train the backbone with the head, from frames (the folder ships the trained one)");
-  bc->add_option("--shift", b->shift, "with --train-backbone: random shifts of up to this many px")
-      ->capture_default_str();
   bc->add_option("--dim", b->dim, "transformer width")->capture_default_str();
   bc->add_option("--layers", b->layers, "transformer layers")->capture_default_str();
   SetAction(bc, [b] { return Run(*b); });
