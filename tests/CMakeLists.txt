@@ -1,6 +1,8 @@
 # Tests mirror the source tree. Labels: unit (no DDS, fast), integration (real processes over
 # DDS on isolated domains), sim, slow. The default run (scripts/test.sh) takes unit|integration.
 
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+
 add_library(anyact_test_samples STATIC integration/transport/samples.cc)
 target_link_libraries(anyact_test_samples PUBLIC anyact_transport)
 target_include_directories(anyact_test_samples PUBLIC ${PROJECT_SOURCE_DIR})
@@ -21,8 +23,10 @@ add_dependencies(transport_interop_test transport_peer)
 anyact_test(transport_unit_test
   SOURCES unit/transport/validate_test.cc unit/transport/fp16_test.cc
           unit/transport/config_test.cc unit/transport/reader_core_test.cc
-  LIBS anyact_test_samples
+          unit/transport/image_header_test.cc unit/transport/drop_counter_test.cc
+  LIBS anyact_test_samples ${OpenCV_LIBS}
   LABELS unit)
+target_include_directories(transport_unit_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 anyact_test(idl_type_names_test
   SOURCES unit/idl/type_names_test.cc
@@ -89,7 +93,6 @@ anyact_test(tools_datagen_arm_test
 target_compile_definitions(tools_datagen_arm_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
 add_dependencies(tools_datagen_arm_test anyact)
 
-find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 anyact_test(tools_lam_test
   SOURCES integration/tools/lam_tools_test.cc
   LIBS anyact_datasets anyact_core ${OpenCV_LIBS}

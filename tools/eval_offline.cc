@@ -96,15 +96,15 @@ class OfflineEpisodes {
   EpisodeRow Row(const sim::EpisodeSpec& episode, uint64_t id) const {
     const sim::EpisodeOutcome out = env_->Outcome();
     EpisodeRow row{.embodiment = spec_.name,
-                   .suite = suite_.substr(0, msg::kNameChars),
+                   .suite = suite_.substr(0, msg::kMaxNameLength),
                    .episode_id = id,
-                   .task = out.task.substr(0, msg::kNameChars),
+                   .task = out.task.substr(0, msg::kMaxNameLength),
                    .trial = episode.trial,
                    .success = out.success,
                    .steps = out.steps,
                    .state_hash = static_cast<uint32_t>(sdk::StateHashMetric(env_->StateHash()))};
     for (const auto& [name, value] : out.metrics)
-      row.metrics.emplace_back(name.substr(0, msg::kNameChars), static_cast<float>(value));
+      row.metrics.emplace_back(name.substr(0, msg::kMaxNameLength), static_cast<float>(value));
     return row;
   }
 

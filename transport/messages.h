@@ -18,6 +18,10 @@ inline constexpr uint32_t kMaxActionValues = 4096;
 inline constexpr uint32_t kMaxMetrics = 16;
 inline constexpr uint32_t kMaxPingBytes = 4194304;
 inline constexpr uint32_t kNameChars = 64;
+// Fast DDS cuts an over-long string to its bound on arrival, so a string that fills its bound
+// cannot be told from a cut one: both vendors refuse it, and the longest string is one shorter.
+inline constexpr uint32_t kMaxNameLength = kNameChars - 1;
+inline constexpr uint32_t kMaxInstructionLength = kMaxInstructionChars - 1;
 inline constexpr int kNumLatentTokens = 4;
 // Size of the latent action codebook: a token id is in [0, kNumCodes).
 inline constexpr int kNumCodes = 16;

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "transport/image_header.h"
+
 namespace anyact::msg {
 namespace {
 
@@ -68,17 +70,35 @@ size_t BytesPerValue(Precision p) { return p == Precision::kFp16 ? 2 : 4; }
 Status Validate(const Observation& m) {
   Checker c("Observation");
   c.Id(m.embodiment_id, "embodiment_id");
+  c.Id(m.episode_id, "episode_id");
   c.Id(m.request_id, "request_id");
-  c.Text(m.instruction, kMaxInstructionChars, "instruction", false);
+  c.Text(m.instruction, kMaxInstructionLength, "instruction", false);
   c.Enum(m.image_encoding, ImageEncoding::kJpeg, "image_encoding");
   c.Bound(m.image, kMaxImageBytes, "image");
   c.Require(m.image_channels == 1 || m.image_channels == 3 || m.image_channels == 4,
             fmt::format("image_channels = {} (1, 3 or 4 expected)", int{m.image_channels}));
+  c.Require(m.image_width > 0 && m.image_height > 0,
+            fmt::format("image is {}x{} (no pixels)", m.image_width, m.image_height));
+  const size_t pixels_bytes = size_t{m.image_width} * m.image_height * m.image_channels;
   if (m.image_encoding == ImageEncoding::kRaw) {
-    const size_t expected = size_t{m.image_width} * m.image_height * m.image_channels;
-    c.Require(m.image.size() == expected,
+    c.Require(m.image.size() == pixels_bytes,
               fmt::format("image has {} bytes, {}x{}x{} = {} expected", m.image.size(),
-                          m.image_width, m.image_height, int{m.image_channels}, expected));
+                          m.image_width, m.image_height, int{m.image_channels}, pixels_bytes));
+  } else {
+    // An encoded frame must decode within the raw bound and to the size it declares.
+    c.Require(pixels_bytes <= kMaxImageBytes,
+              fmt::format("image decodes to {}x{}x{} = {} bytes, at most {} allowed", m.image_width,
+                          m.image_height, int{m.image_channels}, pixels_bytes, kMaxImageBytes));
+    const bool png = m.image_encoding == ImageEncoding::kPng;
+    const std::optional<ImageSize> size = png ? PngSize(m.image) : JpegSize(m.image);
+    const char* name = png ? "PNG" : "JPEG";
+    c.Require(size.has_value(),
+              fmt::format("image ({} bytes) has no {} header", m.image.size(), name));
+    if (size) {
+      c.Require(size->width == m.image_width && size->height == m.image_height,
+                fmt::format("image is a {} of {}x{}, {}x{} declared", name, size->width,
+                            size->height, m.image_width, m.image_height));
+    }
   }
   c.Bound(m.proprio, kMaxProprio, "proprio");
   c.Finite(m.proprio, "proprio");
@@ -104,33 +124,42 @@ Status Validate(const LatentAction& m) {
   c.Bound(m.visual_embeddings, kMaxEmbeddingBytes / per, "visual_embeddings");
   c.Finite(m.action_embeddings, "action_embeddings");
   c.Finite(m.visual_embeddings, "visual_embeddings");
-  c.Text(m.model_version, kNameChars, "model_version", false);
+  c.Text(m.model_version, kMaxNameLength, "model_version", false);
   return c.status();
 }
 
 Status Validate(const EmbodimentInfo& m) {
   Checker c("EmbodimentInfo");
   c.Id(m.embodiment_id, "embodiment_id");
-  c.Text(m.name, kNameChars, "name", true);
+  c.Text(m.name, kMaxNameLength, "name", true);
   c.Enum(m.kind, EmbodimentKind::kOther, "kind");
   c.Require(m.action_dim > 0, "action_dim is 0");
   c.Require(m.chunk_size > 0, "chunk_size is 0");
+  c.Require(size_t{m.action_dim} * m.chunk_size <= kMaxActionValues,
+            fmt::format("chunk_size {} x action_dim {} = {} actions, at most {} fit an ActionChunk",
+                        m.chunk_size, m.action_dim, size_t{m.action_dim} * m.chunk_size,
+                        kMaxActionValues));
   c.Finite(m.control_rate_hz, "control_rate_hz");
   c.Require(m.control_rate_hz > 0,
             fmt::format("control_rate_hz = {} (> 0 expected)", m.control_rate_hz));
-  c.Text(m.camera, kNameChars, "camera", false);
-  c.Text(m.decoder_version, kNameChars, "decoder_version", false);
+  c.Text(m.camera, kMaxNameLength, "camera", false);
+  c.Text(m.decoder_version, kMaxNameLength, "decoder_version", false);
   return c.status();
 }
 
 Status Validate(const ServerStatus& m) {
   Checker c("ServerStatus");
   c.Id(m.server_id, "server_id");
-  c.Text(m.model_version, kNameChars, "model_version", false);
+  c.Text(m.model_version, kMaxNameLength, "model_version", false);
   c.Enum(m.state, ServerState::kDraining, "state");
   c.Finite(m.mean_batch_size, "mean_batch_size");
   c.Finite(m.latency_p50_ms, "latency_p50_ms");
   c.Finite(m.latency_p99_ms, "latency_p99_ms");
+  c.Require(m.mean_batch_size >= 0, fmt::format("mean_batch_size = {} (< 0)", m.mean_batch_size));
+  c.Require(m.latency_p50_ms >= 0, fmt::format("latency_p50_ms = {} (< 0)", m.latency_p50_ms));
+  c.Require(m.latency_p50_ms <= m.latency_p99_ms,
+            fmt::format("latency_p50_ms = {} above latency_p99_ms = {}", m.latency_p50_ms,
+                        m.latency_p99_ms));
   return c.status();
 }
 
@@ -139,11 +168,11 @@ Status Validate(const EpisodeEvent& m) {
   c.Id(m.embodiment_id, "embodiment_id");
   c.Id(m.episode_id, "episode_id");
   c.Enum(m.event, EpisodeEventKind::kEnd, "event");
-  c.Text(m.suite, kNameChars, "suite", false);
-  c.Text(m.task, kNameChars, "task", false);
+  c.Text(m.suite, kMaxNameLength, "suite", false);
+  c.Text(m.task, kMaxNameLength, "task", false);
   c.Bound(m.metrics, kMaxMetrics, "metrics");
   for (const Metric& metric : m.metrics) {
-    c.Text(metric.name, kNameChars, "metrics.name", true);
+    c.Text(metric.name, kMaxNameLength, "metrics.name", true);
     c.Finite(metric.value, fmt::format("metrics[{}]", metric.name));
   }
   return c.status();

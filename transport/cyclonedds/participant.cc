@@ -12,6 +12,7 @@
 #include "transport/backend.h"
 #include "transport/cyclonedds/convert.h"
 #include "transport/cyclonedds/domain.h"
+#include "transport/cyclonedds/drop_counter.h"
 
 namespace anyact::transport::detail {
 namespace {
@@ -87,6 +88,7 @@ class CycloneReader : public ReaderBackend {
   CycloneReader(std::shared_ptr<CycloneParticipant> owner, std::shared_ptr<ReaderCore<T>> core)
       : owner_(std::move(owner)), core_(std::move(core)) {}
   ~CycloneReader() override {
+    cyclone::StopCountingDropsFor(core_.get());
     if (reader_ > 0) dds_delete(reader_);  // waits for running listeners
   }
 
@@ -103,6 +105,7 @@ class CycloneReader : public ReaderBackend {
       throw core::RuntimeError(fmt::format("cyclonedds: cannot create a reader on {}: {}",
                                            core_->topic(), dds_strretcode(reader_)));
     }
+    cyclone::CountDropsFor(core_->topic(), core_.get());
   }
 
  private:

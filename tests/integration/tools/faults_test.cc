@@ -169,6 +169,11 @@ class Observer {
     for (const auto& [id, counts] : servers_) r = std::max(r, counts.second);
     return r;
   }
+  // Servers (by id) whose status arrived.
+  int SeenServers() {
+    std::lock_guard lock(mu_);
+    return static_cast<int>(servers_.size());
+  }
   // Servers (by id) that reported serving requests.
   int ServingServers() {
     std::lock_guard lock(mu_);
@@ -517,9 +522,11 @@ TEST(FaultsTest, RawMalformedObservationsDoNotKillAFastDdsServer) {
   ASSERT_TRUE(
       WaitUntil(120s, [&] { return observer.Replies(kArm7) >= 2 && observer.Replies(kNav) >= 2; }))
       << observer.Summary() << ReadFile(dir + "/server.log");
-  // 10 with a bad boolean, 10 with a bad sequence length, then 30 back to back, 2 bad in 3.
-  const std::pair<const char*, int> runs[] = {{"bool2", 10}, {"seqlen", 10}, {"mixed", 30}};
-  constexpr int kBad = 10 + 10 + 20;
+  // 10 with a bad boolean, 10 with a bad sequence length, 10 with a text beyond its bound (which
+  // Fast DDS cuts to the bound), then 30 back to back, 2 bad in 3.
+  const std::pair<const char*, int> runs[] = {
+      {"bool2", 10}, {"seqlen", 10}, {"longtext", 10}, {"mixed", 30}};
+  constexpr int kBad = 10 + 10 + 10 + 20;
   for (const auto& [mode, count] : runs) {
     const std::string out = dir + "/peer_" + mode + ".log";
     auto peer = core::Subprocess::Start(
@@ -540,7 +547,7 @@ TEST(FaultsTest, RawMalformedObservationsDoNotKillAFastDdsServer) {
   EXPECT_GT(observer.Replies(kArm7) + observer.Replies(kNav), replies) << "served after them";
   // No malformed sample was answered: the mixed run's sample i came as robot raw_peer + i, and
   // every third one (i % 3 == 0) was well formed.
-  EXPECT_EQ(observer.Replies(raw_peer), 1u);  // mixed sample 0; bool2 and seqlen: none
+  EXPECT_EQ(observer.Replies(raw_peer), 1u);  // mixed sample 0; bool2, seqlen, longtext: none
   for (uint32_t i = 1; i < 30; ++i)
     EXPECT_EQ(observer.Replies(raw_peer + i), i % 3 == 0 ? 1u : 0u) << "mixed sample " << i;
   ASSERT_TRUE(server.Running()) << ReadFile(dir + "/server.log");
@@ -550,6 +557,38 @@ TEST(FaultsTest, RawMalformedObservationsDoNotKillAFastDdsServer) {
   EXPECT_NE(log.find("malformed CDR"), std::string::npos) << log;
   // Each bad sample counted once, no good one among them.
   EXPECT_EQ(TransportRejected(dir + "/server.log").value_or(0), uint64_t{kBad}) << log;
+}
+
+// Cyclone drops what it cannot deserialize before any reader sees it and only logs it; the
+// server must still count each of those samples as rejected, answer none, and keep serving.
+TEST(FaultsTest, SamplesCycloneDropsAreCountedByACycloneServer) {
+  const uint32_t domain = testing::TestDomain(76);
+  const std::string dir = CaseDir("raw_cyclone");
+  Observer observer(Vendor::kFastDds, domain);
+  const uint32_t raw_peer = msg::EmbodimentIdFromName("raw_observation_peer");
+  const uint32_t probe = msg::EmbodimentIdFromName("raw_observation_peer_probe");
+  auto server = StartServer("cyclonedds", domain, dir + "/server.log");
+  // Replies are volatile: the observer must have matched the server before any is sent.
+  ASSERT_TRUE(WaitUntil(60s, [&] { return observer.SeenServers() >= 1; }))
+      << ReadFile(dir + "/server.log");
+  const std::pair<const char*, int> runs[] = {{"bool2", 5}, {"longtext", 5}, {"good", 3}};
+  for (const auto& [mode, count] : runs) {
+    const std::string out = dir + "/peer_" + mode + ".log";
+    auto peer = core::Subprocess::Start(
+        {ANYACT_RAW_PEER, mode, std::to_string(domain), std::to_string(count)}, out);
+    EXPECT_EQ(peer.Wait(90s), 0) << ReadFile(out);
+    ASSERT_TRUE(server.Running()) << "the server died on " << mode << ":\n"
+                                  << ReadFile(dir + "/server.log");
+  }
+  // The good run's samples are steps 0..2 of one robot: the last one is answered at least.
+  EXPECT_TRUE(WaitUntil(30s, [&] { return observer.Replies(raw_peer) >= 1; }))
+      << observer.Summary() << ReadFile(dir + "/server.log");
+  EXPECT_GE(observer.Replies(probe), 1u);
+  server.Signal(SIGTERM);
+  EXPECT_EQ(server.Wait(30s), 0);
+  const std::string log = ReadFile(dir + "/server.log");
+  EXPECT_NE(log.find("dropped by Cyclone"), std::string::npos) << log;
+  EXPECT_EQ(TransportRejected(dir + "/server.log").value_or(0), uint64_t{5 + 5}) << log;
 }
 
 }  // namespace

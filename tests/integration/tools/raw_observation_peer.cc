@@ -5,6 +5,8 @@
 //   MODE bool2    the has_history boolean byte is 2 (Fast CDR throws BadParamException)
 //        seqlen   the proprio sequence claims 0x7ffffff0 elements, beyond the payload
 //                 (Fast CDR throws NotEnoughMemoryException)
+//        longtext the instruction is 598 characters, beyond the IDL's 512 (as a peer with a
+//                 looser IDL would send; Fast DDS cuts it to 512, Cyclone drops the sample)
 //        good     no corruption (to check that the peer itself talks to anyact)
 //        mixed    good, bool2, seqlen, good, ... back to back (no pause between samples), sample
 //                 i as robot id(raw_observation_peer) + i, so that none pushes another out of
@@ -16,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <thread>
 
@@ -42,7 +45,7 @@ using eprosima::fastrtps::rtps::IPLocator;
 using eprosima::fastrtps::rtps::Locator_t;
 using eprosima::fastrtps::rtps::SerializedPayload_t;
 
-enum class Mode { kGood, kBool2, kSeqLen, kMixed };
+enum class Mode { kGood, kBool2, kSeqLen, kLongText, kMixed };
 
 // The generated type with a corrupting serializer. Layout at the end of an Observation:
 // ... proprio length (uint32), proprio floats, has_history (1 byte), history_tokens (4 bytes).
@@ -50,6 +53,12 @@ class CorruptObservationType : public anyact::wire::ObservationPubSubType {
  public:
   explicit CorruptObservationType(Mode mode) : mode_(mode) {}
   void set_mode(Mode mode) { mode_ = mode; }  // writes are synchronous: applies to the next one
+  // The writer sizes each payload from this; the longer text needs its room.
+  std::function<uint32_t()> getSerializedSizeProvider(void* data) override {
+    auto base = ObservationPubSubType::getSerializedSizeProvider(data);
+    const uint32_t extra = mode_ == Mode::kLongText ? kExtra : 0;
+    return [base, extra] { return base() + extra; };
+  }
   bool serialize(void* data, SerializedPayload_t* payload) override {
     if (!ObservationPubSubType::serialize(data, payload)) return false;
     const auto* obs = static_cast<anyact::wire::Observation*>(data);
@@ -61,11 +70,30 @@ class CorruptObservationType : public anyact::wire::ObservationPubSubType {
       const uint32_t len_at = bool_at - 4 * static_cast<uint32_t>(obs->proprio().size()) - 4;
       const uint32_t huge = 0x7ffffff0u;  // little endian, as the encapsulation says on x86
       std::memcpy(payload->data + len_at, &huge, 4);
+    } else if (mode_ == Mode::kLongText) {
+      return Lengthen(payload, static_cast<uint32_t>(obs->instruction().size()));
     }
     return true;
   }
 
  private:
+  static constexpr uint32_t kExtra = 8 * 72;
+  // The instruction's length (uint32) sits after the 4-byte encapsulation and 40 bytes of ids and
+  // stamps. Growing the text by a multiple of 8 keeps every later field's alignment.
+  static bool Lengthen(SerializedPayload_t* payload, uint32_t old_chars) {
+    constexpr uint32_t kAt = 4 + 40;
+    const uint32_t new_chars = old_chars + kExtra;
+    if (payload->length + kExtra > payload->max_size) return false;
+    uint8_t* text_end = payload->data + kAt + 4 + old_chars + 1;
+    std::memmove(text_end + kExtra, text_end, payload->data + payload->length - text_end);
+    std::memset(payload->data + kAt + 4, 'a', new_chars);
+    payload->data[kAt + 4 + new_chars] = 0;
+    const uint32_t with_nul = new_chars + 1;
+    std::memcpy(payload->data + kAt, &with_nul, 4);
+    payload->length += kExtra;
+    return true;
+  }
+
   Mode mode_;
 };
 
@@ -137,7 +165,8 @@ anyact::wire::Observation Sample(uint32_t i) {
 
 int main(int argc, char** argv) {
   if (argc != 4) {
-    std::fprintf(stderr, "usage: raw_observation_peer bool2|seqlen|good|mixed DOMAIN COUNT\n");
+    std::fprintf(stderr,
+                 "usage: raw_observation_peer bool2|seqlen|longtext|good|mixed DOMAIN COUNT\n");
     return 2;
   }
   const std::string which = argv[1];
@@ -146,6 +175,8 @@ int main(int argc, char** argv) {
     mode = Mode::kBool2;
   } else if (which == "seqlen") {
     mode = Mode::kSeqLen;
+  } else if (which == "longtext") {
+    mode = Mode::kLongText;
   } else if (which == "good") {
     mode = Mode::kGood;
   } else if (which == "mixed") {

@@ -27,7 +27,9 @@ msg::Observation SampleObservation(uint32_t embodiment_id, uint32_t step) {
 msg::Observation SampleJpegObservation() {
   msg::Observation m = SampleObservation(43, 2);
   m.image_encoding = msg::ImageEncoding::kJpeg;  // not the enum's zero, so a lost field shows
-  m.image = {0xff, 0xd8, 0xff, 0xe0, 1, 2, 3, 0xff, 0xd9};
+  // SOI, a baseline frame header (8 bit, 8 rows, 16 columns, one component), EOI: the header the
+  // validator reads, not a decodable picture (the transport never decodes).
+  m.image = {0xff, 0xd8, 0xff, 0xc0, 0, 11, 8, 0, 8, 0, 16, 1, 1, 0x11, 0, 0xff, 0xd9};
   m.has_history = false;
   return m;
 }

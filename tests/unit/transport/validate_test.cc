@@ -17,6 +17,7 @@ void ExpectRejected(const core::Status& s, const std::string& fragment) {
 
 TEST(ValidateTest, CanonicalSamplesAreValid) {
   EXPECT_TRUE(Validate(testing::SampleObservation(1, 0)).ok());
+  EXPECT_TRUE(Validate(testing::SampleJpegObservation()).ok());
   EXPECT_TRUE(Validate(testing::SampleLatentAction(Precision::kFp32)).ok());
   EXPECT_TRUE(Validate(testing::SampleLatentAction(Precision::kFp16)).ok());
   EXPECT_TRUE(Validate(testing::SampleEmbodimentInfo()).ok());
@@ -77,10 +78,58 @@ TEST(ValidateTest, InconsistentShapesAreRejected) {
 TEST(ValidateTest, OverlongAndNulStringsAreRejected) {
   Observation o = testing::SampleObservation(1, 0);
   o.instruction.assign(kMaxInstructionChars + 1, 'a');
-  ExpectRejected(Validate(o), "instruction has 513 characters, at most 512 allowed");
+  ExpectRejected(Validate(o), "instruction has 513 characters, at most 511 allowed");
+  // Fast DDS cuts a longer string to its bound, so a string filling the bound is refused too.
+  o.instruction.assign(kMaxInstructionChars, 'a');
+  ExpectRejected(Validate(o), "instruction has 512 characters, at most 511 allowed");
+  o.instruction.assign(kMaxInstructionLength, 'a');
+  EXPECT_TRUE(Validate(o).ok());
+  EmbodimentInfo info = testing::SampleEmbodimentInfo();
+  info.name.assign(kNameChars, 'r');
+  ExpectRejected(Validate(info), "name has 64 characters, at most 63 allowed");
   EpisodeEvent e = testing::SampleEpisodeEvent();
   e.task = std::string("open\0drawer", 11);
   ExpectRejected(Validate(e), "task contains a NUL character");
+}
+
+TEST(ValidateTest, EncodedFramesMustBeWhatTheyDeclare) {
+  Observation o = testing::SampleJpegObservation();  // a JPEG header of 16x8
+  o.image_width = 640;
+  o.image_height = 480;
+  ExpectRejected(Validate(o), "image is a JPEG of 16x8, 640x480 declared");
+  o = testing::SampleJpegObservation();
+  o.image = {1, 2, 3, 4, 5};
+  ExpectRejected(Validate(o), "image (5 bytes) has no JPEG header");
+  o = testing::SampleJpegObservation();
+  o.image_encoding = ImageEncoding::kPng;
+  ExpectRejected(Validate(o), "has no PNG header");
+  // A small file that would decode to 1.2 GB is refused before anything decodes it.
+  o = testing::SampleJpegObservation();
+  o.image_width = o.image_height = 20000;
+  ExpectRejected(Validate(o), "image decodes to 20000x20000x3 = 1200000000 bytes, at most");
+  o = testing::SampleObservation(1, 0);
+  o.image_width = 0;
+  o.image.clear();
+  ExpectRejected(Validate(o), "image is 0x8 (no pixels)");
+}
+
+TEST(ValidateTest, EpisodeIdsAndRangesAreChecked) {
+  Observation o = testing::SampleObservation(1, 0);
+  o.episode_id = 0;
+  ExpectRejected(Validate(o), "Observation: episode_id is empty");
+  EmbodimentInfo info = testing::SampleEmbodimentInfo();
+  info.action_dim = 7;
+  info.chunk_size = 600;
+  ExpectRejected(Validate(info), "chunk_size 600 x action_dim 7 = 4200 actions, at most 4096");
+  ServerStatus st = testing::SampleServerStatus();
+  st.latency_p50_ms = st.latency_p99_ms + 1;
+  ExpectRejected(Validate(st), "latency_p50_ms = 41.5 above latency_p99_ms = 40.5");
+  st = testing::SampleServerStatus();
+  st.mean_batch_size = -1;
+  ExpectRejected(Validate(st), "mean_batch_size = -1 (< 0)");
+  st = testing::SampleServerStatus();
+  st.latency_p50_ms = -2;
+  ExpectRejected(Validate(st), "latency_p50_ms = -2 (< 0)");
 }
 
 TEST(ValidateTest, UnknownEnumValuesAreRejected) {
