@@ -189,6 +189,12 @@ foreach(kind fast slow)
   add_dependencies(shipped_models_${kind}_test anyact)
 endforeach()
 
+# The client runner with a real participant and no server.
+anyact_test(sdk_runner_test
+  SOURCES integration/embodiments/sdk/runner_test.cc
+  LIBS anyact_sdk anyact_test_samples
+  LABELS integration TIMEOUT 120)
+
 # The new-robot path: `anyact new robot` and `anyact datagen robot`.
 anyact_test(new_robot_test
   SOURCES integration/embodiments/new_robot_test.cc

@@ -74,7 +74,9 @@ void PrintEpisodes(const std::vector<sdk::EpisodeReport>& reports) {
   for (const auto& r : reports)
     std::printf("| %d | %d | %s | %s | %d | %llu | %llu | %016llx |\n", r.spec.task, r.spec.trial,
                 r.outcome.task.c_str(),
-                r.outcome.success ? "success" : (r.complete ? "failure" : "stopped"),
+                r.outcome.success  ? "success"
+                : !r.error.empty() ? "error"
+                                   : (r.complete ? "failure" : "stopped"),
                 r.outcome.steps, static_cast<unsigned long long>(r.held_steps),
                 static_cast<unsigned long long>(r.stale_replies),
                 static_cast<unsigned long long>(r.final_state_hash));
@@ -164,10 +166,12 @@ int RunClient(const ClientOptions& o) {
   }
   // The last EpisodeEvent is reliable: give its heartbeat rounds time to reach the readers.
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  int successes = 0;
+  int successes = 0, errors = 0;
   uint64_t held = 0, stale = 0;
-  for (const auto& r : done)
+  for (const auto& r : done) {
     successes += r.outcome.success, held += r.held_steps, stale += r.stale_replies;
+    errors += !r.error.empty();
+  }
   std::printf(
       "| embodiment | suite | episodes | success | held steps | stale replies |\n"
       "|---|---|---|---|---|---|\n| %s | %s | %zu | %d (%.1f%%) | %llu | %llu |\n",
@@ -176,7 +180,8 @@ int RunClient(const ClientOptions& o) {
       static_cast<unsigned long long>(stale));
   PrintEpisodes(done);
   PrintLatency(done);
-  return done.size() == episodes.size() ? 0 : 1;
+  if (errors > 0) core::LogError("{}: {} episodes ended as errors", spec.name, errors);
+  return done.size() == episodes.size() && errors == 0 ? 0 : 1;
 }
 
 }  // namespace

@@ -68,6 +68,9 @@ float StateHashMetric(uint64_t h) {
   return static_cast<float>((h ^ (h >> 24) ^ (h >> 48)) & 0xffffffu);
 }
 
+// Failed writes of one request in a row before its episode ends as an error.
+constexpr int kMaxWriteFailures = 3;
+
 struct Runner::State {
   EmbodimentSpec spec;
   sim::Environment* env;
@@ -84,6 +87,8 @@ struct Runner::State {
   int64_t sent_ns = 0;
   std::vector<float> sent_proprio;  // the outstanding request's proprioception, for its decoder
   bool holding_logged = false;
+  int write_failures = 0;  // consecutive failed writes of the outstanding request
+  std::string send_error;  // set when the request cannot be sent: the episode ends as an error
   State(const EmbodimentSpec& s, sim::Environment* e, Decoder* d, const RunnerOptions& o)
       : spec(s),
         env(e),
@@ -103,7 +108,17 @@ struct Runner::State {
     sent_proprio = obs.proprio;
     matcher.Sent({o.embodiment_id, o.episode_id, o.step, o.request_id});
     watchdog.RequestSent(sent_ns);
-    if (core::Status s = requests->Write(o); !s.ok()) core::LogWarn("{}", s.message());
+    const core::Status s = requests->Write(o);
+    if (s.ok()) {
+      write_failures = 0;
+      return;
+    }
+    // An invalid request fails every time; another failure is retried with the resends, and
+    // reported once.
+    if (++write_failures == 1)
+      core::LogWarn("{}: cannot send step {}: {}", spec.name, step, s.message());
+    if (s.code() == core::StatusCode::kInvalidArgument || write_failures >= kMaxWriteFailures)
+      send_error = s.message();
   }
 
   // Waits until `until_ns` (steady) for the outstanding request's reply; foreign and stale
@@ -171,15 +186,15 @@ struct Runner::State {
     e.embodiment_id = spec.id;
     e.episode_id = r.episode_id;
     e.event = kind;
-    e.suite = options.suite.substr(0, msg::kNameChars);
-    e.task = r.outcome.task.substr(0, msg::kNameChars);
+    e.suite = options.suite.substr(0, msg::kMaxNameLength);
+    e.task = r.outcome.task.substr(0, msg::kMaxNameLength);
     e.trial = static_cast<uint32_t>(r.spec.trial);
     e.success = r.outcome.success;
     e.steps = static_cast<uint32_t>(r.outcome.steps);
     if (kind == msg::EpisodeEventKind::kEnd) {
       for (const auto& [name, value] : r.outcome.metrics) {
-        if (e.metrics.size() + 5 >= msg::kMaxMetrics) break;
-        e.metrics.push_back({name.substr(0, msg::kNameChars), static_cast<float>(value)});
+        if (e.metrics.size() + 6 >= msg::kMaxMetrics) break;  // room for the 6 below
+        e.metrics.push_back({name.substr(0, msg::kMaxNameLength), static_cast<float>(value)});
       }
       std::vector<double> rtt;
       for (const StepTiming& t : r.timings) rtt.push_back(t.round_trip / 1e3);
@@ -190,6 +205,7 @@ struct Runner::State {
       e.metrics.push_back({"held_steps", static_cast<float>(r.held_steps)});
       e.metrics.push_back({"stale_replies", static_cast<float>(r.stale_replies)});
       e.metrics.push_back({"state_hash", StateHashMetric(env->StateHash())});
+      if (!r.error.empty()) e.metrics.push_back({"send_error", 1.f});
     }
     e.stamp_ns = core::WallNs();
     if (core::Status s = events->Write(e); !s.ok()) core::LogWarn("{}", s.message());
@@ -220,7 +236,7 @@ Runner::Runner(transport::Participant* participant, const EmbodimentSpec& spec,
   info.camera = spec.camera.name;
   info.image_width = static_cast<uint16_t>(spec.camera.width);
   info.image_height = static_cast<uint16_t>(spec.camera.height);
-  info.decoder_version = decoder->version().substr(0, msg::kNameChars);
+  info.decoder_version = decoder->version().substr(0, msg::kMaxNameLength);
   info.stamp_ns = core::WallNs();
   if (core::Status st = s.info->Write(info); !st.ok()) core::LogWarn("{}", st.message());
 }
@@ -257,7 +273,8 @@ std::vector<EpisodeReport> Runner::Run(const std::vector<sim::EpisodeSpec>& epis
       if (s.options.clock == ClockMode::kSim) {
         // Lock-step: the simulator waits for the reply to this very observation.
         s.Send(obs, r.episode_id, step, history);
-        while (!stop.load() && !(reply = s.Await(core::SteadyNs() + 20'000'000, &r))) {
+        while (!stop.load() && s.send_error.empty() &&
+               !(reply = s.Await(core::SteadyNs() + 20'000'000, &r))) {
           const int64_t now = core::SteadyNs();
           s.Hold(now);
           if (s.watchdog.ShouldResend(now)) s.Send(obs, r.episode_id, step, history);
@@ -269,6 +286,7 @@ std::vector<EpisodeReport> Runner::Run(const std::vector<sim::EpisodeSpec>& epis
         reply = s.Await(tick, &r);
         s.Hold(core::SteadyNs());
       }
+      if (!s.send_error.empty()) break;
       if (reply) {
         ensembler.Add(reply->step, s.Decode(*reply, &r));
         past.Add(reply->step, reply->tokens);
@@ -288,7 +306,13 @@ std::vector<EpisodeReport> Runner::Run(const std::vector<sim::EpisodeSpec>& epis
     r.outcome = s.env->Outcome();
     r.final_state_hash = s.env->StateHash();
     r.complete = s.env->Done();
+    r.error = std::exchange(s.send_error, {});
+    s.write_failures = 0;
+    s.matcher.Cancel();
     s.Event(r, msg::EpisodeEventKind::kEnd);
+    if (!r.error.empty())
+      core::LogError("{} {} task {} trial {}: ended at step {}: its observation cannot be sent: {}",
+                     s.spec.name, s.options.suite, spec.task, spec.trial, step, r.error);
     core::LogInfo("{} {} task {} trial {}: {} in {} steps ({} held, {} stale replies)", s.spec.name,
                   s.options.suite, spec.task, spec.trial, r.outcome.success ? "success" : "failure",
                   r.outcome.steps, r.held_steps, r.stale_replies);

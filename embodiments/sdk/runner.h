@@ -64,6 +64,7 @@ struct EpisodeReport {
   std::vector<StepTiming> timings;
   uint64_t final_state_hash = 0;  // the simulator's StateHash() when the episode ended
   bool complete = false;          // the environment ended it (false: stopped early)
+  std::string error;  // why the runner ended it early: its observation could not be sent
 };
 
 // What the runner saw at each step, for recording (--record): frame, proprio, action, tokens.
