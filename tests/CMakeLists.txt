@@ -143,6 +143,13 @@ target_compile_definitions(tools_faults_test PRIVATE ANYACT_BIN="$<TARGET_FILE:a
   ANYACT_RAW_PEER="$<TARGET_FILE:raw_observation_peer>")
 add_dependencies(tools_faults_test anyact raw_observation_peer)
 
+anyact_test(tools_bench_e2e_test
+  SOURCES integration/tools/bench_e2e_test.cc
+  LIBS anyact_test_samples
+  LABELS integration TIMEOUT 600)
+target_compile_definitions(tools_bench_e2e_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
+add_dependencies(tools_bench_e2e_test anyact)
+
 anyact_test(tools_eval_live_test
   SOURCES integration/tools/eval_live_test.cc
   LIBS anyact_test_samples

@@ -13,6 +13,7 @@
 #include "core/stats.h"
 #include "core/subprocess.h"
 #include "tools/dds_options.h"
+#include "tools/transport_round_trips.h"
 #include "tools/udp_pingpong.h"
 #include "tools/verbs.h"
 #include "transport/raw_cyclone_pingpong.h"
@@ -58,42 +59,6 @@ int RunPong(const BenchOptions& o) {
   for (;;) std::this_thread::sleep_for(1h);
 }
 
-std::vector<double> AnyactRoundTrips(Vendor ping, Vendor pong, uint32_t domain, size_t payload,
-                                     const BenchOptions& o) {
-  auto child = core::Subprocess::Start(
-      {core::SelfExecutable(), "bench", "transport", "--role", "pong", "--vendor",
-       std::string(transport::VendorName(pong)), "--domain", std::to_string(domain)});
-  auto p = transport::Participant::Create(Config(ping, domain));
-  std::mutex mu;
-  std::condition_variable cv;
-  uint64_t last = UINT64_MAX;
-  transport::ReaderOptions<msg::Ping> ro;
-  ro.on_data = [&](const msg::Ping& m) {
-    std::lock_guard lock(mu);
-    last = m.seq;
-    cv.notify_one();
-  };
-  auto reader = p->CreateReader<msg::Ping>(transport::kPongTopic, BenchQos(), std::move(ro));
-  auto writer = p->CreateWriter<msg::Ping>(transport::kPingTopic, BenchQos());
-  std::vector<double> rtts;
-  if (!writer->WaitForReaders(1, 20s)) return rtts;
-  for (int i = 0; i < 2000 && reader->Stats().matched_writers < 1; ++i) {
-    std::this_thread::sleep_for(10ms);
-  }
-  msg::Ping ping_msg;
-  ping_msg.sender_id = 1;
-  ping_msg.payload.assign(payload, 0x5a);
-  for (int i = 0; i < o.warmup + o.samples; ++i) {
-    ping_msg.seq = static_cast<uint64_t>(i);
-    const int64_t t0 = core::SteadyNs();
-    if (!writer->Write(ping_msg).ok()) continue;
-    std::unique_lock lock(mu);
-    if (!cv.wait_for(lock, 2s, [&] { return last == ping_msg.seq; })) continue;
-    if (i >= o.warmup) rtts.push_back(static_cast<double>(core::SteadyNs() - t0) / 1e3);
-  }
-  return rtts;
-}
-
 std::vector<double> RawCyclone(uint32_t domain, size_t payload, const BenchOptions& o) {
   auto child = core::Subprocess::Start({core::SelfExecutable(), "bench", "transport", "--role",
                                         "raw-pong", "--domain", std::to_string(domain)});
@@ -131,7 +96,8 @@ int RunBench(const BenchOptions& o) {
         const std::string name =
             fmt::format("anyact {} -> {}", transport::VendorName(a), transport::VendorName(b));
         std::fprintf(stderr, ", %s", name.c_str());
-        rows.push_back({name, payload, AnyactRoundTrips(a, b, domain++, payload, o)});
+        rows.push_back(
+            {name, payload, AnyactRoundTrips(a, b, domain++, payload, o.samples, o.warmup)});
       }
     }
     std::fprintf(stderr, "\n");
@@ -159,6 +125,42 @@ int RunBench(const BenchOptions& o) {
 
 }  // namespace
 
+std::vector<double> AnyactRoundTrips(Vendor ping, Vendor pong, uint32_t domain, size_t payload,
+                                     int samples, int warmup) {
+  auto child = core::Subprocess::Start(
+      {core::SelfExecutable(), "bench", "transport", "--role", "pong", "--vendor",
+       std::string(transport::VendorName(pong)), "--domain", std::to_string(domain)});
+  auto p = transport::Participant::Create(Config(ping, domain));
+  std::mutex mu;
+  std::condition_variable cv;
+  uint64_t last = UINT64_MAX;
+  transport::ReaderOptions<msg::Ping> ro;
+  ro.on_data = [&](const msg::Ping& m) {
+    std::lock_guard lock(mu);
+    last = m.seq;
+    cv.notify_one();
+  };
+  auto reader = p->CreateReader<msg::Ping>(transport::kPongTopic, BenchQos(), std::move(ro));
+  auto writer = p->CreateWriter<msg::Ping>(transport::kPingTopic, BenchQos());
+  std::vector<double> rtts;
+  if (!writer->WaitForReaders(1, 20s)) return rtts;
+  for (int i = 0; i < 2000 && reader->Stats().matched_writers < 1; ++i) {
+    std::this_thread::sleep_for(10ms);
+  }
+  msg::Ping ping_msg;
+  ping_msg.sender_id = 1;
+  ping_msg.payload.assign(payload, 0x5a);
+  for (int i = 0; i < warmup + samples; ++i) {
+    ping_msg.seq = static_cast<uint64_t>(i);
+    const int64_t t0 = core::SteadyNs();
+    if (!writer->Write(ping_msg).ok()) continue;
+    std::unique_lock lock(mu);
+    if (!cv.wait_for(lock, 2s, [&] { return last == ping_msg.seq; })) continue;
+    if (i >= warmup) rtts.push_back(static_cast<double>(core::SteadyNs() - t0) / 1e3);
+  }
+  return rtts;
+}
+
 void RegisterBench(CLI::App& app) {
   auto* bench = app.add_subcommand("bench", "Benchmarks that print tables");
   bench->require_subcommand(1);
@@ -174,6 +176,7 @@ void RegisterBench(CLI::App& app) {
   sub->add_option("--role", o->role)->group("");  // internal: the pong processes
   sub->add_option("--vendor", o->vendor)->group("");
   SetAction(sub, [o] { return RunBench(*o); });
+  RegisterBenchE2e(bench);
 }
 
 }  // namespace anyact::tools

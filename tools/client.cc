@@ -40,8 +40,9 @@ struct ClientOptions {
   int deadline_ms = 500;
   int instance = 0;
   std::string video;
-  std::string record;  // --record FILE.h5
-  bool force = false;  // --force: replace an existing --record file
+  std::string record;   // --record FILE.h5
+  std::string timings;  // --timings FILE.csv
+  bool force = false;   // --force: replace an existing --record file
   double ensemble_decay = sdk::RunnerOptions{}.ensemble_decay;
 };
 
@@ -63,6 +64,22 @@ void PrintLatency(const std::vector<sdk::EpisodeReport>& reports) {
                                                                {"round trip", &rtt}};
   for (const auto& [name, v] : rows)
     std::printf("| %s | %.2f | %.2f |\n", name, core::Percentile(*v, 50), core::Percentile(*v, 99));
+}
+
+// --timings: one row per accepted reply, its stages in microseconds and when it came (steady
+// clock, seconds); `anyact bench e2e` reads it.
+void WriteTimings(const std::string& path, const sdk::EmbodimentSpec& spec,
+                  const std::vector<sdk::EpisodeReport>& reports) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw core::RuntimeError("cannot write --timings file " + path);
+  std::fprintf(f, "embodiment,task,trial,at,encode,round_trip,queue,model,transport,decode\n");
+  for (const auto& r : reports) {
+    for (const auto& t : r.timings)
+      std::fprintf(f, "%s,%d,%d,%.6f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f\n", spec.name.c_str(),
+                   r.spec.task, r.spec.trial, t.at, t.encode, t.round_trip, t.queue, t.model,
+                   t.transport, t.decode);
+  }
+  std::fclose(f);
 }
 
 // One row per episode: its outcome and the simulator's final state hash (equal across --clock
@@ -180,6 +197,7 @@ int RunClient(const ClientOptions& o) {
       static_cast<unsigned long long>(stale));
   PrintEpisodes(done);
   PrintLatency(done);
+  if (!o.timings.empty()) WriteTimings(o.timings, spec, done);
   if (errors > 0) core::LogError("{}: {} episodes ended as errors", spec.name, errors);
   return done.size() == episodes.size() && errors == 0 ? 0 : 1;
 }
@@ -206,6 +224,8 @@ void RegisterClient(CLI::App& app) {
                   "write every episode as a demo (frames, proprio, applied actions, the policy's "
                   "tokens) into this HDF5 dataset; see embodiments/sdk/episode_recorder.h");
   sub->add_flag("--force", o->force, "with --record: replace an existing file");
+  sub->add_option("--timings", o->timings,
+                  "write each accepted reply's stage latencies (microseconds) into this CSV");
   AddDdsOptions(sub, &o->dds);
   SetAction(sub, [o] {
     StopOnSignals();

@@ -85,6 +85,7 @@ struct Runner::State {
   DeadlineWatchdog watchdog;
   uint64_t next_request_id;
   int64_t sent_ns = 0;
+  double sent_encode_us = 0;        // the outstanding request's encode time
   std::vector<float> sent_proprio;  // the outstanding request's proprioception, for its decoder
   bool holding_logged = false;
   int write_failures = 0;  // consecutive failed writes of the outstanding request
@@ -101,10 +102,12 @@ struct Runner::State {
 
   void Send(const sim::EnvObservation& obs, uint64_t episode, uint32_t step,
             const std::optional<msg::Tokens>& history) {
+    const int64_t start = core::SteadyNs();
     msg::Observation o = MakeRequest(spec.id, episode, step, obs, history);
     o.request_id = ++next_request_id;
     o.stamp_ns = core::WallNs();
     sent_ns = core::SteadyNs();
+    sent_encode_us = (sent_ns - start) / 1e3;
     sent_proprio = obs.proprio;
     matcher.Sent({o.embodiment_id, o.episode_id, o.step, o.request_id});
     watchdog.RequestSent(sent_ns);
@@ -154,6 +157,8 @@ struct Runner::State {
     r.proprio = sent_proprio;
     ActionChunk chunk = decoder->Decode(r);
     StepTiming t;
+    t.encode = sent_encode_us;
+    t.at = received / 1e9;
     t.round_trip = (received - sent_ns) / 1e3;
     t.queue = a.queue_us;
     t.model = a.model_us;

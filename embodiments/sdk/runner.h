@@ -52,7 +52,10 @@ struct RunnerOptions {
 
 // Latency of one accepted reply, split by stage (microseconds).
 struct StepTiming {
-  double round_trip = 0, queue = 0, model = 0, transport = 0, decode = 0;
+  // encode: observation to request, before it is written; round_trip: written to reply taken
+  // (queue and model as the server reports them, transport the rest); decode: reply to chunk.
+  double encode = 0, round_trip = 0, queue = 0, model = 0, transport = 0, decode = 0;
+  double at = 0;  // when the reply was taken: the steady clock in seconds (system-wide)
 };
 
 struct EpisodeReport {

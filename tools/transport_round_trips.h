@@ -1,0 +1,17 @@
+#pragma once
+// Round trips of one payload through anyact's transport, the pong side in its own process
+// (`anyact bench transport --role pong`): shared by `bench transport` and `bench e2e`.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "transport/transport.h"
+
+namespace anyact::tools {
+
+// Microseconds per round trip; fewer than `samples` when some were lost.
+std::vector<double> AnyactRoundTrips(transport::Vendor ping, transport::Vendor pong,
+                                     uint32_t domain, size_t payload, int samples, int warmup);
+
+}  // namespace anyact::tools
