@@ -20,10 +20,10 @@ checks:
      episodes: 12, successes: 4, slack: 1}
   - {models: default, embodiment: arm7, args: [--suite, spatial, --trials, "10"],
      episodes: 100, successes: 74, slack: 5, slow: true}
-  # Direct BC with its backbone trained end to end (train bc --train-backbone, L2, 4000 steps).
   - {models: default, embodiment: arm6, args: [--suite, goal, --trials, "10"],
      episodes: 100, successes: 41, slack: 5, slow: true}
+  # Direct BC on the frozen backbone (train bc, L2, 15000 steps), the baseline.
   - {models: bc_arm7, embodiment: arm7, args: [--suite, spatial, --trials, "1"],
-     episodes: 10, successes: 7, slack: 1}
+     episodes: 10, successes: 8, slack: 1}
   - {models: bc_arm7, embodiment: arm7, args: [--suite, spatial, --trials, "10"],
-     episodes: 100, successes: 63, slack: 5, slow: true}
+     episodes: 100, successes: 79, slack: 5, slow: true}

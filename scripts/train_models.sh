@@ -24,8 +24,9 @@ NAV_DECODER="--steps ${NAV_DECODER_STEPS:-20000} --warmup 300 --lr 1e-3"
 # The arms' decoders: 30000 steps instead of 3000 took arm7 from 30% to 74% on Spatial and arm6
 # from 12% to 41% on Goal (docs/policy.md).
 ARM_DECODER="--steps ${ARM_DECODER_STEPS:-30000} --warmup 300 --lr 1e-3"
-# BC learns its backbone end to end (63% on Spatial; 28% with the frozen backbone at 1500 steps).
-BC="--steps ${BC_STEPS:-4000} --warmup 100 --lr 1e-3 --train-backbone"
+# BC on the frozen backbone, as long as the decoders train: 79% on Spatial (28% at 1500 steps;
+# 63% with its backbone trained end to end for 4000 steps, --train-backbone).
+BC="--steps ${BC_STEPS:-15000} --warmup 300 --lr 1e-3"
 mkdir -p "$WORK/data" "$WORK/done"
 
 stage() {

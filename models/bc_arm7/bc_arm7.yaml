@@ -1,17 +1,17 @@
 # written by anyact; how this model was made and what it measured
 kind: bc
-command: /tmp/bin/anyact train bc --embodiment arm7 --backbone runs/session18/train/lam_s1/backbone.pt --data runs/session18/data/arm7_spatial.h5 --out runs/session19/bc_e2e_l2 --steps 4000 --warmup 100 --lr 1e-3 --threads 2 --train-backbone --resume
-git_revision: a40f696b493e-dirty
+command: /tmp/bin/anyact train bc --embodiment arm7 --backbone runs/session18/train/lam_s1/backbone.pt --data runs/session18/data/arm7_spatial.h5 --out runs/session21/bc_long --steps 15000 --warmup 300 --lr 1e-3 --threads 1 --log-every 500 --resume
+git_revision: 2e8310127d85-dirty
 seed: 1
-steps: 4000
-wall_s: 582.810314662
+steps: 15000
+wall_s: 1384.703821735
 data:
   - /work/main/runs/session18/data/arm7_spatial.h5
 settings:
-  steps: 4000
+  steps: 15000
   batch: 64
   lr: 0.001
-  warmup: 100
+  warmup: 300
   weight_decay: 0.01
   lr_schedule: cosine to lr/10
   embodiment: arm7
@@ -21,8 +21,8 @@ settings:
   proprio_dim: 8
   spatial_readout: yes
   loss: l2
-  backbone: trained here, shift 8
-  backbone_id: 467113f554033413
+  backbone: frozen
+  backbone_id: 025aba1f2b3e7c4b
 metrics:
-  val_l1: 0.093624211515641459
-  val_l1_first_step: 0.078898878911411369
+  val_l1: 0.082793497369250568
+  val_l1_first_step: 0.060953936939307694

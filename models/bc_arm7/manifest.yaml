@@ -1,4 +1,4 @@
-version: bc-arm7-s1-4000-e2e
+version: bc-arm7-s1-15000
 trained: true
 seed: 1
 backbone: backbone.pt
