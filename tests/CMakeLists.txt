@@ -54,6 +54,7 @@ anyact_test(planar_nav_unit_test
           unit/sim_clients/planar_nav/geodesic_test.cc
           unit/sim_clients/planar_nav/episodes_test.cc unit/sim_clients/planar_nav/instructions_test.cc
           unit/sim_clients/planar_nav/walkers_test.cc unit/sim_clients/planar_nav/pursuit_expert_test.cc
+          unit/sim_clients/planar_nav/observation_test.cc
   LIBS anyact_planar_nav
   LABELS unit)
 
@@ -80,7 +81,7 @@ target_compile_definitions(tools_train_policy_test PRIVATE ANYACT_BIN="$<TARGET_
 add_dependencies(tools_train_policy_test anyact)
 
 anyact_test(tools_datagen_nav_test
-  SOURCES integration/tools/datagen_nav_test.cc
+  SOURCES integration/tools/datagen_nav_test.cc integration/tools/eval_nav_test.cc
   LIBS anyact_planar_nav anyact_datasets
   LABELS integration TIMEOUT 300)
 target_compile_definitions(tools_datagen_nav_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")

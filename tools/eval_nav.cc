@@ -2,6 +2,7 @@
 // protocol and in UniVLA's (episodes also end at oracle success), as one table.
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "core/error.h"
@@ -22,10 +23,16 @@ struct EvalNavOptions {
   std::vector<std::string> agents = {"expert", "random", "forward"};
   int limit = 0;
   uint64_t seed = 1;
+  std::string trajectories;  // --trajectories FILE.json
+  bool force = false;
 };
 
 int Run(const EvalNavOptions& o) {
+  if (!o.trajectories.empty() && std::filesystem::exists(o.trajectories) && !o.force)
+    throw core::ConfigError("eval nav", "--trajectories", o.trajectories,
+                            "exists: give another file, or --force to replace it");
   const nav::Split split = nav::ReadSplit(o.episodes, o.split);
+  std::vector<nav::TrajectoryRecord> records;
   const size_t n =
       o.limit > 0 ? std::min<size_t>(o.limit, split.episodes.size()) : split.episodes.size();
   std::printf("| agent | protocol | episodes | NE | SR | OSR | TL | SPL | nDTW | SDTW |\n");
@@ -49,8 +56,13 @@ int Run(const EvalNavOptions& o) {
         core::Progress progress(name + (oracle_stop ? " (oracle stop)" : ""), n);
         for (size_t i = 0; i < n; ++i) {
           const nav::Episode& e = split.episodes[i];
-          summary.Add(evaluator.Run(e, split.ground_truth.at(e.episode_id),
-                                    name == "expert" ? nullptr : &agent));
+          nav::TrajectoryRecord r{.agent = name,
+                                  .protocol = oracle_stop ? "univla_oracle_stop" : "vln_ce",
+                                  .episode = &e};
+          r.metrics = evaluator.Run(e, split.ground_truth.at(e.episode_id),
+                                    name == "expert" ? nullptr : &agent, &r.trajectory);
+          summary.Add(r.metrics);
+          if (!o.trajectories.empty()) records.push_back(std::move(r));
           progress.Update(static_cast<int64_t>(i + 1));
         }
       }
@@ -62,6 +74,10 @@ int Run(const EvalNavOptions& o) {
       if (name == "expert" && !oracle_stop) mixes.push_back(evaluator.expert_mix());
       std::fflush(stdout);
     }
+  }
+  if (!o.trajectories.empty()) {
+    nav::WriteTrajectories(o.trajectories, o.split, records);
+    std::printf("\nwrote %zu trajectories to %s\n", records.size(), o.trajectories.c_str());
   }
   for (const nav::ActionMix& x : mixes) {
     const double acts = std::max<long>(1, x.actions()), e = std::max(1, x.episodes);
@@ -86,6 +102,10 @@ void RegisterEval(CLI::App& app) {
   sub->add_option("--agents", o->agents, "expert, random, forward")->capture_default_str();
   sub->add_option("--limit", o->limit, "only the first N episodes (0: all)");
   sub->add_option("--seed", o->seed, "seed of the random agent")->capture_default_str();
+  sub->add_option("--trajectories", o->trajectories,
+                  "write every scored episode's positions, geodesic distance to the goal per step "
+                  "and stop flag as JSON, so outside tools can recompute the metrics");
+  sub->add_flag("--force", o->force, "replace an existing --trajectories file");
   SetAction(sub, [o] { return Run(*o); });
   RegisterEvalArm(eval);
   RegisterEvalOffline(eval);

@@ -124,6 +124,31 @@ void WriteSplit(const Split& split, const Vocabulary& vocab, const std::string& 
   Save((folder / (split.name + "_gt.json")).string(), gt);
 }
 
+void WriteTrajectories(const std::string& path, const std::string& split,
+                       const std::vector<TrajectoryRecord>& records) {
+  json runs = json::array();
+  for (const TrajectoryRecord& r : records) {
+    if (runs.empty() || runs.back()["agent"] != r.agent || runs.back()["protocol"] != r.protocol)
+      runs.push_back({{"agent", r.agent}, {"protocol", r.protocol}, {"episodes", json::array()}});
+    const EpisodeMetrics& m = r.metrics;
+    runs.back()["episodes"].push_back({{"episode_id", r.episode->episode_id},
+                                       {"trajectory_id", r.episode->trajectory_id},
+                                       {"stop_called", r.trajectory.stop_called},
+                                       {"positions", Points(r.trajectory.positions)},
+                                       {"geodesic_distance", r.trajectory.geodesic},
+                                       {"metrics",
+                                        {{"ne", m.navigation_error},
+                                         {"sr", m.success},
+                                         {"osr", m.oracle_success},
+                                         {"tl", m.trajectory_length},
+                                         {"spl", m.spl},
+                                         {"ndtw", m.ndtw},
+                                         {"sdtw", m.sdtw},
+                                         {"steps", m.steps_taken}}}});
+  }
+  Save(path, {{"split", split}, {"runs", runs}});
+}
+
 Split ReadSplit(const std::string& dir, const std::string& name, Vocabulary* vocab) {
   const std::filesystem::path folder = std::filesystem::path(dir) / name;
   const std::string file = (folder / (name + ".json")).string();

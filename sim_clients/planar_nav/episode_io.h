@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sim_clients/planar_nav/episodes.h"
+#include "sim_clients/planar_nav/evaluate.h"
 
 namespace anyact::sim::nav {
 
@@ -26,6 +27,19 @@ class Vocabulary {
 };
 
 void WriteSplit(const Split& split, const Vocabulary& vocab, const std::string& dir);
+// One scored episode of `anyact eval nav --trajectories`.
+struct TrajectoryRecord {
+  std::string agent, protocol;
+  const Episode* episode = nullptr;
+  Trajectory trajectory;
+  EpisodeMetrics metrics;
+};
+// {"split", "runs": [{"agent", "protocol", "episodes": [{"episode_id", "trajectory_id",
+// "stop_called", "positions": [[x, y]...], "geodesic_distance": [...], "metrics": {...}}]}]},
+// one run per agent and protocol in the order given: what an outside tool needs, with the split's
+// reference paths, to recompute every metric. Throws core::RuntimeError naming the file.
+void WriteTrajectories(const std::string& path, const std::string& split,
+                       const std::vector<TrajectoryRecord>& records);
 // Throws core::RuntimeError naming the file, and the key when a field is missing or malformed.
 Split ReadSplit(const std::string& dir, const std::string& name, Vocabulary* vocab = nullptr);
 

@@ -24,7 +24,8 @@ House& Evaluator::HouseOf(uint64_t seed) {
   return *h;
 }
 
-EpisodeMetrics Evaluator::Run(const Episode& episode, const GroundTruth& gt, const Agent* agent) {
+EpisodeMetrics Evaluator::Run(const Episode& episode, const GroundTruth& gt, const Agent* agent,
+                              Trajectory* trajectory) {
   House& house = HouseOf(episode.house_seed);
   const GeodesicField field(house.graph, episode.goal);
   house.world.Reset(episode.start);
@@ -55,6 +56,12 @@ EpisodeMetrics Evaluator::Run(const Episode& episode, const GroundTruth& gt, con
     }
   }
   if (params_.stop_at_oracle_success) in = TruncateAtOracleSuccess(in, params_.metrics);
+  if (trajectory) {
+    trajectory->positions = in.positions;
+    trajectory->stop_called = in.stop_called;
+    trajectory->geodesic.clear();
+    for (Vec2 p : in.positions) trajectory->geodesic.push_back(in.geodesic(p));
+  }
   return ComputeEpisodeMetrics(in, params_.metrics);
 }
 

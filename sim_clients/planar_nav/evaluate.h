@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sim_clients/planar_nav/episodes.h"
 #include "sim_clients/planar_nav/expert.h"
@@ -30,12 +31,22 @@ struct EvalParams {
   MetricsParams metrics;
 };
 
+// What an episode did, as scored: p_0..p_T (after the protocol's cut), each one's geodesic
+// distance to the goal, and whether the agent called STOP.
+struct Trajectory {
+  std::vector<Vec2> positions;
+  std::vector<double> geodesic;
+  bool stop_called = false;
+};
+
 // Houses are built once and shared by the episodes that use them.
 class Evaluator {
  public:
   explicit Evaluator(const EvalParams& params = {}) : params_(params) {}
-  // Scores `agent` on one episode; nullptr runs the shortest-path expert.
-  EpisodeMetrics Run(const Episode& episode, const GroundTruth& gt, const Agent* agent);
+  // Scores `agent` on one episode; nullptr runs the shortest-path expert. `trajectory`, when
+  // given, receives what was scored.
+  EpisodeMetrics Run(const Episode& episode, const GroundTruth& gt, const Agent* agent,
+                     Trajectory* trajectory = nullptr);
   // The expert's moves over the episodes Run gave it so far.
   const ActionMix& expert_mix() const { return expert_mix_; }
 
