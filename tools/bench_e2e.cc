@@ -88,13 +88,18 @@ void AddEpisodeRows(const std::string& log, Result* r) {
 Result RunConfig(const E2eOptions& o, const Config& c, uint32_t domain) {
   const std::string dir = o.out + "/" + c.Name();
   fs::create_directories(dir);
-  const std::string self = core::SelfExecutable();
+  // Each process's stderr (its log lines) with its stdout, in its own log file.
+  const std::vector<std::string> sh = {"/bin/sh", "-c", "exec \"$0\" \"$@\" 2>&1",
+                                       core::SelfExecutable()};
+  auto start = [&](std::vector<std::string> args, const std::string& log) {
+    args.insert(args.begin(), sh.begin(), sh.end());
+    return core::Subprocess::Start(args, log);
+  };
   const std::string server_dds = c.dds == "mixed" ? "fastdds" : c.dds;
-  auto server =
-      core::Subprocess::Start({self, "serve", "--models", o.models, "--dds", server_dds,
-                               "--max-batch", c.batching ? "16" : "1", "--threads",
-                               std::to_string(o.threads), "--domain", std::to_string(domain)},
-                              dir + "/server.log");
+  auto server = start(
+      {"serve", "--models", o.models, "--dds", server_dds, "--max-batch", c.batching ? "16" : "1",
+       "--threads", std::to_string(o.threads), "--domain", std::to_string(domain)},
+      dir + "/server.log");
   std::vector<core::Subprocess> clients;
   std::vector<std::string> logs, timings;
   for (int i = 0; i < c.robots; ++i) {
@@ -105,12 +110,29 @@ Result RunConfig(const E2eOptions& o, const Config& c, uint32_t domain) {
     const std::string name = fmt::format("{}_{}", e, instance);
     timings.push_back(dir + "/" + name + ".csv");
     logs.push_back(dir + "/" + name + ".log");
-    clients.push_back(core::Subprocess::Start(
-        {self,        "client",      "--embodiment", e,   "--instance",  std::to_string(instance),
-         "--clock",   "wall",        "--trials",     "1", "--max-steps", std::to_string(o.steps),
-         "--models",  o.models,      "--dds",        dds, "--domain",    std::to_string(domain),
-         "--timings", timings.back()},
-        logs.back()));
+    // One episode per robot (task 0, initial state 0), at most --steps long.
+    clients.push_back(start({"client",
+                             "--embodiment",
+                             e,
+                             "--instance",
+                             std::to_string(instance),
+                             "--clock",
+                             "wall",
+                             "--tasks",
+                             "0",
+                             "--trials",
+                             "1",
+                             "--max-steps",
+                             std::to_string(o.steps),
+                             "--models",
+                             o.models,
+                             "--dds",
+                             dds,
+                             "--domain",
+                             std::to_string(domain),
+                             "--timings",
+                             timings.back()},
+                            logs.back()));
   }
   Result r{.config = c};
   for (size_t i = 0; i < clients.size(); ++i) {
