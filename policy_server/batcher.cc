@@ -34,11 +34,20 @@ Batcher::Batcher(const BatcherParams& params) : params_(params) {
                                   : std::to_string(params.max_wait_ns) + " ns";
     throw core::ConfigError("policy server", "--max-wait-us", value, "must be >= 0");
   }
+  if (params.active_window_ns < 0) {
+    throw core::ConfigError("policy server", "--active-window-ms",
+                            std::to_string(params.active_window_ns / 1'000'000), "must be >= 0");
+  }
 }
 
 void Batcher::Push(msg::Observation observation, int64_t now_ns) {
   ++counts_.queued;
   const uint32_t id = observation.embodiment_id;
+  if (params_.active_window_ns > 0) {
+    std::erase_if(last_seen_,
+                  [&](const auto& e) { return now_ns - e.second > params_.active_window_ns; });
+    last_seen_[id] = now_ns;
+  }
   auto it = queue_.find(id);
   if (it != queue_.end()) {
     ++counts_.replaced;
@@ -49,6 +58,7 @@ void Batcher::Push(msg::Observation observation, int64_t now_ns) {
 }
 
 bool Batcher::Drop(uint32_t embodiment_id) {
+  last_seen_.erase(embodiment_id);
   if (queue_.erase(embodiment_id) == 0) return false;
   ++counts_.dropped;
   return true;
@@ -64,12 +74,21 @@ std::vector<const Batcher::Slot*> Batcher::OldestFirst() const {
   return slots;
 }
 
+bool Batcher::AllActiveQueued(int64_t now_ns) const {
+  if (params_.active_window_ns == 0 || queue_.empty()) return false;
+  for (const auto& [id, seen] : last_seen_) {
+    if (now_ns - seen <= params_.active_window_ns && !queue_.count(id)) return false;
+  }
+  return true;
+}
+
 std::vector<QueuedRequest> Batcher::Pop(int64_t now_ns) {
   std::vector<QueuedRequest> batch;
   if (queue_.empty()) return batch;
   const std::vector<const Slot*> slots = OldestFirst();
   const bool full = slots.size() >= static_cast<size_t>(params_.max_batch);
-  if (!full && now_ns - slots.front()->since_ns < params_.max_wait_ns) return batch;
+  if (!full && now_ns - slots.front()->since_ns < params_.max_wait_ns && !AllActiveQueued(now_ns))
+    return batch;
   const size_t n = std::min(slots.size(), static_cast<size_t>(params_.max_batch));
   batch.reserve(n);
   for (size_t i = 0; i < n; ++i) {
@@ -82,8 +101,9 @@ std::vector<QueuedRequest> Batcher::Pop(int64_t now_ns) {
   return batch;
 }
 
-std::optional<int64_t> Batcher::NextDeadline() const {
+std::optional<int64_t> Batcher::NextDeadline(int64_t now_ns) const {
   if (queue_.empty()) return std::nullopt;
+  if (AllActiveQueued(now_ns)) return now_ns;
   const std::vector<const Slot*> slots = OldestFirst();
   int64_t due = SaturatingAdd(slots.front()->since_ns, params_.max_wait_ns);
   // Full since the max_batch-th slot arrived: due then, not at the oldest's wait.

@@ -1,7 +1,9 @@
 #pragma once
 // The server's request queue: at most one outstanding request per embodiment (a newer one
 // replaces an older one still queued, and that is counted), and batches of up to max_batch
-// requests, released when full or when the oldest has waited max_wait. Time is an input (ns of a
+// requests, released when full, when the oldest has waited max_wait, or (with an active window)
+// as soon as every robot seen within the window has a request queued: a lone robot, or robots
+// in step, do not wait for others that are not coming. Time is an input (ns of a
 // steady clock), so tests need no DDS and no sleeps. Not thread-safe: the server locks around it.
 
 #include <cstdint>
@@ -16,6 +18,7 @@ namespace anyact::policy_server {
 struct BatcherParams {
   int max_batch = 8;
   int64_t max_wait_ns = 2'000'000;
+  int64_t active_window_ns = 0;  // 0: a partial batch always waits for max_wait
 };
 
 struct QueuedRequest {
@@ -36,12 +39,12 @@ class Batcher {
   void Push(msg::Observation observation, int64_t now_ns);
   // Drops the queued request of an embodiment that went away (counted); false if none.
   bool Drop(uint32_t embodiment_id);
-  // A batch when max_batch requests wait or the oldest has waited max_wait; else empty. Oldest
-  // first.
+  // A batch when max_batch requests wait, the oldest has waited max_wait, or every robot seen
+  // within the active window has one queued; else empty. Oldest first.
   std::vector<QueuedRequest> Pop(int64_t now_ns);
-  // When the next batch is due: the oldest arrival + max_wait, or the time it became full if
-  // that is earlier (nullopt when empty).
-  std::optional<int64_t> NextDeadline() const;
+  // When the next batch is due: the oldest arrival + max_wait, the time it became full if that
+  // is earlier, or now when every active robot is queued (nullopt when empty).
+  std::optional<int64_t> NextDeadline(int64_t now_ns) const;
   size_t depth() const { return queue_.size(); }
   const BatcherCounts& counts() const { return counts_; }
 
@@ -52,9 +55,11 @@ class Batcher {
     uint64_t seq = 0;      // push order of the slot, to break arrival ties
   };
   std::vector<const Slot*> OldestFirst() const;
+  bool AllActiveQueued(int64_t now_ns) const;
 
   BatcherParams params_;
-  std::map<uint32_t, Slot> queue_;  // by embodiment id
+  std::map<uint32_t, Slot> queue_;         // by embodiment id
+  std::map<uint32_t, int64_t> last_seen_;  // each robot's last request, within the window
   BatcherCounts counts_;
   uint64_t next_seq_ = 0;
 };

@@ -113,7 +113,7 @@ void PolicyServer::Run(const std::atomic<bool>& stop) {
     {
       std::unique_lock lock(s.mutex);
       const int64_t now = core::SteadyNs();
-      const int64_t due = s.batcher.NextDeadline().value_or(now + 50'000'000);
+      const int64_t due = s.batcher.NextDeadline(now).value_or(now + 50'000'000);
       s.wake.wait_for(lock, std::chrono::nanoseconds(std::max<int64_t>(0, due - now)));
       batch = s.batcher.Pop(core::SteadyNs());
     }

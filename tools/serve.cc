@@ -20,6 +20,7 @@ struct ServeOptions {
   std::string models = "models/default";
   int max_batch = 8;
   int max_wait_us = 2000;
+  int active_window_ms = 1000;
   double temperature = 0.75;
   double top_p = 0.9;
   uint64_t seed = 0;
@@ -36,6 +37,10 @@ void RegisterServe(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--max-wait-us", o->max_wait_us,
                   "how long the oldest request waits for others to join its batch")
+      ->capture_default_str();
+  sub->add_option("--active-window-ms", o->active_window_ms,
+                  "a batch goes at once when every robot heard from within this window has a "
+                  "request in it (0: always wait --max-wait-us)")
       ->capture_default_str();
   sub->add_option("--temperature", o->temperature, "token sampling temperature (0: greedy)")
       ->capture_default_str();
@@ -55,7 +60,9 @@ void RegisterServe(CLI::App& app) {
                               "must be at least 1");
     policy_server::ServerOptions so;
     so.models = o->models;
-    so.batch = {.max_batch = o->max_batch, .max_wait_ns = int64_t(o->max_wait_us) * 1000};
+    so.batch = {.max_batch = o->max_batch,
+                .max_wait_ns = int64_t(o->max_wait_us) * 1000,
+                .active_window_ns = int64_t(o->active_window_ms) * 1'000'000};
     so.host = {
         .temperature = o->temperature, .top_p = o->top_p, .seed = o->seed, .threads = o->threads};
     auto participant = transport::Participant::Create(ToConfig(o->dds, "anyact-serve"));

@@ -132,29 +132,64 @@ TEST(BatcherTest, DropRemovesAGoneEmbodiment) {
   EXPECT_EQ(batcher.depth(), 1u);
   EXPECT_EQ(batcher.counts().dropped, 1u);
   EXPECT_TRUE(batcher.Pop(Us(100)).empty());  // the dropped one no longer sets the clock
-  EXPECT_EQ(batcher.NextDeadline(), Us(150));
+  EXPECT_EQ(batcher.NextDeadline(Us(100)), Us(150));
   EXPECT_EQ(Ids(batcher.Pop(Us(150))), (std::vector<uint32_t>{2}));
 }
 
 TEST(BatcherTest, NextDeadlineIsTheOldestArrivalPlusMaxWait) {
   Batcher batcher({.max_batch = 3, .max_wait_ns = Us(2'000)});
-  EXPECT_EQ(batcher.NextDeadline(), std::nullopt);
+  EXPECT_EQ(batcher.NextDeadline(Us(0)), std::nullopt);
   batcher.Push(Obs(1), Us(1'000));
-  EXPECT_EQ(batcher.NextDeadline(), Us(3'000));
+  EXPECT_EQ(batcher.NextDeadline(Us(1'000)), Us(3'000));
   batcher.Push(Obs(2), Us(1'500));
   batcher.Push(Obs(1, 1), Us(1'800));  // a replacement does not move the deadline
-  EXPECT_EQ(batcher.NextDeadline(), Us(3'000));
+  EXPECT_EQ(batcher.NextDeadline(Us(1'800)), Us(3'000));
   batcher.Push(Obs(3), Us(2'000));
-  EXPECT_EQ(batcher.NextDeadline(), Us(2'000));  // full: due since the third arrived
+  EXPECT_EQ(batcher.NextDeadline(Us(2'000)), Us(2'000));  // full: due since the third arrived
   EXPECT_EQ(batcher.Pop(Us(2'000)).size(), 3u);
-  EXPECT_EQ(batcher.NextDeadline(), std::nullopt);
+  EXPECT_EQ(batcher.NextDeadline(Us(2'000)), std::nullopt);
 }
 
 TEST(BatcherTest, HugeMaxWaitDoesNotWrap) {
   Batcher batcher({.max_batch = 8, .max_wait_ns = INT64_MAX});
   batcher.Push(Obs(1), Us(5));
-  EXPECT_EQ(batcher.NextDeadline(), INT64_MAX);
+  EXPECT_EQ(batcher.NextDeadline(Us(5)), INT64_MAX);
   EXPECT_TRUE(batcher.Pop(Us(1'000'000'000)).empty());
+}
+
+// With an active window, a batch does not wait for robots that are not coming: it goes as soon
+// as every robot heard from within the window has a request queued.
+TEST(BatcherTest, ABatchOfEveryActiveRobotGoesAtOnce) {
+  Batcher batcher({.max_batch = 8, .max_wait_ns = Us(2'000), .active_window_ns = Us(100'000)});
+  batcher.Push(Obs(1), Us(0));  // a lone robot: no wait at all
+  EXPECT_EQ(batcher.NextDeadline(Us(0)), Us(0));
+  EXPECT_EQ(Ids(batcher.Pop(Us(0))), (std::vector<uint32_t>{1}));
+  batcher.Push(Obs(2), Us(10'000));  // now two robots are active; 1 is not queued
+  EXPECT_EQ(batcher.NextDeadline(Us(10'000)), Us(12'000));
+  EXPECT_TRUE(batcher.Pop(Us(10'500)).empty());
+  batcher.Push(Obs(1, 1), Us(11'000));  // both queued: due at once, before the 2 ms wait
+  EXPECT_EQ(batcher.NextDeadline(Us(11'000)), Us(11'000));
+  EXPECT_EQ(Ids(batcher.Pop(Us(11'000))), (std::vector<uint32_t>{2, 1}));
+  // Robot 2 falls silent: after the window it is no longer waited for.
+  batcher.Push(Obs(1, 2), Us(50'000));
+  EXPECT_TRUE(batcher.Pop(Us(50'000)).empty());  // 2 was heard 40 ms ago
+  EXPECT_EQ(Ids(batcher.Pop(Us(52'000))), (std::vector<uint32_t>{1}));  // max_wait
+  batcher.Push(Obs(1, 3), Us(115'000));  // 2 was heard 105 ms ago: outside the window
+  EXPECT_EQ(Ids(batcher.Pop(Us(115'000))), (std::vector<uint32_t>{1}));
+  // A robot dropped as gone is not waited for either.
+  batcher.Push(Obs(3), Us(120'000));
+  batcher.Pop(Us(122'000));
+  batcher.Push(Obs(1, 4), Us(123'000));
+  EXPECT_TRUE(batcher.Pop(Us(123'000)).empty());  // 3 heard 3 ms ago
+  batcher.Drop(3);
+  EXPECT_EQ(Ids(batcher.Pop(Us(123'000))), (std::vector<uint32_t>{1}));
+}
+
+TEST(BatcherTest, WithoutAWindowAPartialBatchWaits) {
+  Batcher batcher({.max_batch = 8, .max_wait_ns = Us(2'000)});
+  batcher.Push(Obs(1), Us(0));
+  EXPECT_TRUE(batcher.Pop(Us(1'999)).empty());
+  EXPECT_EQ(batcher.NextDeadline(Us(0)), Us(2'000));
 }
 
 }  // namespace
