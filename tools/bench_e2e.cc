@@ -42,9 +42,10 @@ struct E2eOptions {
   std::vector<std::string> dds = {"cyclonedds", "fastdds", "mixed"};
   std::vector<std::string> batching = {"on", "off"};
   std::vector<std::string> embodiments = {"arm7", "arm6", "planar_nav", "diff_drive"};
-  int steps = 100;   // per robot
-  int threads = 2;   // the server's compute threads
-  int samples = 50;  // bare forward passes per batch size
+  int steps = 100;              // per robot
+  int threads = 2;              // the server's compute threads
+  int active_window_ms = 1000;  // the server's
+  int samples = 50;             // bare forward passes per batch size
   uint32_t domain = 200;
   std::string out = "runs/bench_e2e";
 };
@@ -96,10 +97,11 @@ Result RunConfig(const E2eOptions& o, const Config& c, uint32_t domain) {
     return core::Subprocess::Start(args, log);
   };
   const std::string server_dds = c.dds == "mixed" ? "fastdds" : c.dds;
-  auto server = start(
-      {"serve", "--models", o.models, "--dds", server_dds, "--max-batch", c.batching ? "16" : "1",
-       "--threads", std::to_string(o.threads), "--domain", std::to_string(domain)},
-      dir + "/server.log");
+  auto server =
+      start({"serve", "--models", o.models, "--dds", server_dds, "--max-batch",
+             c.batching ? "16" : "1", "--threads", std::to_string(o.threads), "--active-window-ms",
+             std::to_string(o.active_window_ms), "--domain", std::to_string(domain)},
+            dir + "/server.log");
   std::vector<core::Subprocess> clients;
   std::vector<std::string> logs, timings;
   for (int i = 0; i < c.robots; ++i) {
@@ -322,6 +324,9 @@ void RegisterBenchE2e(CLI::App* bench) {
   sub->add_option("--embodiments", o->embodiments, "robots, in turn")->capture_default_str();
   sub->add_option("--steps", o->steps, "steps per robot")->capture_default_str();
   sub->add_option("--threads", o->threads, "the server's compute threads")->capture_default_str();
+  sub->add_option("--active-window-ms", o->active_window_ms,
+                  "the server's: a batch goes at once when every robot heard from is in it")
+      ->capture_default_str();
   sub->add_option("--samples", o->samples, "bare forward passes per batch size")
       ->capture_default_str();
   sub->add_option("--domain", o->domain, "first DDS domain id (one per setting)")
