@@ -266,9 +266,11 @@ void Report(const E2eOptions& o, const std::vector<Result>& results, const Bare&
     for (const auto& [k, s] : m) v.push_back(s);
     return v;
   };
-  WritePlot(o.out + "/e2e.png", {{"step p50 (ms) vs robots", false, values(p50)},
-                                 {"step p99 (ms) vs robots", false, values(p99)},
-                                 {"replies per second vs robots", false, values(rate)}});
+  WritePlot(o.out + "/e2e.png",
+            {{"step p50 (ms) vs robots", false, values(p50)},
+             {"step p99 (ms) vs robots", false, values(p99)},
+             {"replies per second vs robots", false, values(rate)}},
+            1500);  // six series: the legend needs the width
   std::printf("\nwrote %s/table.md and %s/e2e.png\n", o.out.c_str(), o.out.c_str());
 }
 
