@@ -13,6 +13,7 @@
 #include <map>
 #include <regex>
 #include <sstream>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -71,6 +72,13 @@ struct Result {
   int failed_clients = 0;
 };
 
+bool LogHas(const std::string& path, const std::string& text) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str().find(text) != std::string::npos;
+}
+
 // "| task | trial | name | result | steps | held | stale | hash |" rows of a client's stdout.
 void AddEpisodeRows(const std::string& log, Result* r) {
   std::ifstream in(log);
@@ -102,6 +110,12 @@ Result RunConfig(const E2eOptions& o, const Config& c, uint32_t domain) {
              c.batching ? "16" : "1", "--threads", std::to_string(o.threads), "--active-window-ms",
              std::to_string(o.active_window_ms), "--domain", std::to_string(domain)},
             dir + "/server.log");
+  // The robots start once the server has its models loaded, so no episode is spent on that.
+  for (int i = 0; !LogHas(dir + "/server.log", "] serving "); ++i) {
+    if (!server.Running() || i == 1200)
+      throw core::RuntimeError("bench e2e: the server did not start; see " + dir + "/server.log");
+    std::this_thread::sleep_for(50ms);
+  }
   std::vector<core::Subprocess> clients;
   std::vector<std::string> logs, timings;
   for (int i = 0; i < c.robots; ++i) {

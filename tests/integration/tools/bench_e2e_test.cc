@@ -17,10 +17,29 @@ TEST(BenchE2eTest, OneRobotPerSettingGivesAMeasuredRowAndThePartsAlone) {
   const std::string out = ::testing::TempDir() + "bench_e2e_" + std::to_string(getpid());
   std::filesystem::remove_all(out);
   const std::string log = out + ".log";
-  ASSERT_EQ(RunAnyact({"bench", "e2e", "--models", SeededModels("bench_e2e"), "--robots", "1",
-                       "--dds", "cyclonedds", "mixed", "--batching", "on", "--embodiments",
-                       "arm7", "--steps", "30", "--samples", "3", "--threads", "1", "--domain",
-                       std::to_string(TestDomain(77)), "--out", out},
+  ASSERT_EQ(RunAnyact({"bench",
+                       "e2e",
+                       "--models",
+                       SeededModels("bench_e2e"),
+                       "--robots",
+                       "1",
+                       "--dds",
+                       "cyclonedds",
+                       "mixed",
+                       "--batching",
+                       "on",
+                       "--embodiments",
+                       "arm7",
+                       "--steps",
+                       "60",
+                       "--samples",
+                       "3",
+                       "--threads",
+                       "1",
+                       "--domain",
+                       std::to_string(TestDomain(77)),
+                       "--out",
+                       out},
                       log),
             0)
       << ReadFile(log);
