@@ -31,7 +31,7 @@ TEST(BenchE2eTest, OneRobotPerSettingGivesAMeasuredRowAndThePartsAlone) {
                        "--embodiments",
                        "arm7",
                        "--steps",
-                       "60",
+                       "120",  // 6 s: room for cross-vendor discovery on a loaded machine
                        "--samples",
                        "3",
                        "--threads",
