@@ -1,6 +1,5 @@
 #include "embodiments/sdk/runner.h"
 
-#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <thread>
@@ -90,7 +89,6 @@ struct Runner::State {
   std::vector<float> sent_proprio;  // the outstanding request's proprioception, for its decoder
   bool holding_logged = false;
   int write_failures = 0;  // consecutive failed writes of the outstanding request
-  int matched_low = 0;  // fewest readers (servers) matched since the outstanding request went out
   std::string send_error;  // set when the request cannot be sent: the episode ends as an error
   State(const EmbodimentSpec& s, sim::Environment* e, Decoder* d, const RunnerOptions& o)
       : spec(s),
@@ -113,7 +111,6 @@ struct Runner::State {
     sent_proprio = obs.proprio;
     matcher.Sent({o.embodiment_id, o.episode_id, o.step, o.request_id});
     watchdog.RequestSent(sent_ns);
-    matched_low = requests->MatchedReaders();
     const core::Status s = requests->Write(o);
     if (s.ok()) {
       write_failures = 0;
@@ -125,18 +122,6 @@ struct Runner::State {
       core::LogWarn("{}: cannot send step {}: {}", spec.name, step, s.message());
     if (s.code() == core::StatusCode::kInvalidArgument || write_failures >= kMaxWriteFailures)
       send_error = s.message();
-  }
-
-  // A server matched after the outstanding request went out (the first, or one restarted), so it
-  // never saw it (a volatile reader drops what came before): resend now, not a period later.
-  bool ServerMatchedSinceSend() {
-    if (!matcher.outstanding()) return false;
-    const int matched = requests->MatchedReaders();
-    matched_low = std::min(matched_low, matched);
-    if (matched <= matched_low) return false;
-    core::LogInfo("{}: a server matched after step {} was sent: sending it again", spec.name,
-                  matcher.outstanding()->step);
-    return true;
   }
 
   // Waits until `until_ns` (steady) for the outstanding request's reply; foreign and stale
@@ -297,12 +282,10 @@ std::vector<EpisodeReport> Runner::Run(const std::vector<sim::EpisodeSpec>& epis
                !(reply = s.Await(core::SteadyNs() + 20'000'000, &r))) {
           const int64_t now = core::SteadyNs();
           s.Hold(now);
-          if (s.watchdog.ShouldResend(now) || s.ServerMatchedSinceSend())
-            s.Send(obs, r.episode_id, step, history);
+          if (s.watchdog.ShouldResend(now)) s.Send(obs, r.episode_id, step, history);
         }
       } else {
-        if (!s.matcher.outstanding() || s.watchdog.ShouldResend(core::SteadyNs()) ||
-            s.ServerMatchedSinceSend())
+        if (!s.matcher.outstanding() || s.watchdog.ShouldResend(core::SteadyNs()))
           s.Send(obs, r.episode_id, step, history);
         tick += period_ns;
         reply = s.Await(tick, &r);
