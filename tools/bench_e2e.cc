@@ -72,19 +72,20 @@ struct Result {
   int failed_clients = 0;
 };
 
-bool LogHas(const std::string& path, const std::string& text) {
+std::string ReadText(const std::string& path) {
   std::ifstream in(path);
   std::stringstream s;
   s << in.rdbuf();
-  return s.str().find(text) != std::string::npos;
+  return s.str();
+}
+
+bool LogHas(const std::string& path, const std::string& text) {
+  return ReadText(path).find(text) != std::string::npos;
 }
 
 // "| task | trial | name | result | steps | held | stale | hash |" rows of a client's stdout.
 void AddEpisodeRows(const std::string& log, Result* r) {
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string s = text.str();
+  const std::string s = ReadText(log);
   static const std::regex row(
       R"(\| \d+ \| \d+ \| [^|]+ \| \w+ \| (\d+) \| (\d+) \| \d+ \| [0-9a-f]{16} \|)");
   for (auto it = std::sregex_iterator(s.begin(), s.end(), row); it != std::sregex_iterator();
