@@ -30,7 +30,9 @@ struct BenchOptions {
   int warmup = 200;
   std::vector<size_t> payloads = {100, 64000};
   uint32_t domain = 200;  // the first of the domains this bench uses
-  std::string role;       // internal: the pong side
+  std::vector<std::string> vendors = {"fastdds", "cyclonedds"};  // paired both ways
+  std::string discovery = "loopback";                            // of the anyact rows
+  std::string role;                                              // internal: the pong side
   std::string vendor;
 };
 
@@ -41,17 +43,20 @@ transport::Qos BenchQos() {
   return q;
 }
 
-transport::ParticipantConfig Config(Vendor v, uint32_t domain) {
+transport::ParticipantConfig Config(Vendor v, uint32_t domain,
+                                    transport::Discovery d = transport::Discovery::kLoopback) {
   transport::ParticipantConfig c;
   c.vendor = v;
   c.domain_id = domain;
+  c.discovery = d;
   c.name = "anyact-bench";
   return c;
 }
 
 // The pong side of the anyact ping-pong: replies from the listener thread, as a server would.
 int RunPong(const BenchOptions& o) {
-  auto p = transport::Participant::Create(Config(transport::ParseVendor(o.vendor), o.domain));
+  auto p = transport::Participant::Create(
+      Config(transport::ParseVendor(o.vendor), o.domain, transport::ParseDiscovery(o.discovery)));
   auto writer = p->CreateWriter<msg::Ping>(transport::kPongTopic, BenchQos());
   transport::ReaderOptions<msg::Ping> ro;
   ro.on_data = [&](const msg::Ping& m) { (void)writer->Write(m); };
@@ -83,7 +88,17 @@ int RunBench(const BenchOptions& o) {
                               "must be in 1..65507 (one UDP datagram, for the UDP baseline)");
     }
   }
-  const Vendor kVendors[] = {Vendor::kFastDds, Vendor::kCycloneDds};
+  std::vector<Vendor> vendors;
+  for (const std::string& v : o.vendors) vendors.push_back(transport::ParseVendor(v));
+  const transport::Discovery discovery = transport::ParseDiscovery(o.discovery);
+  // Every row has a domain of its own: the raw Cyclone row and one per vendor pair, per payload.
+  const size_t used = o.payloads.size() * (1 + vendors.size() * vendors.size());
+  if (o.domain + used - 1 > transport::kMaxDomainId) {
+    throw core::ConfigError(
+        "bench transport", "--domain", std::to_string(o.domain),
+        fmt::format("this run uses {} domains from it, so it must be at most {}", used,
+                    transport::kMaxDomainId + 1 - used));
+  }
   std::vector<Row> rows;
   uint32_t domain = o.domain;
   for (size_t payload : o.payloads) {
@@ -91,13 +106,13 @@ int RunBench(const BenchOptions& o) {
     rows.push_back({"bare UDP", payload, UdpRoundTrips(payload, o.samples, o.warmup)});
     std::fprintf(stderr, ", raw cyclone");
     rows.push_back({"bare Cyclone C", payload, RawCyclone(domain++, payload, o)});
-    for (Vendor a : kVendors) {
-      for (Vendor b : kVendors) {
+    for (Vendor a : vendors) {
+      for (Vendor b : vendors) {
         const std::string name =
             fmt::format("anyact {} -> {}", transport::VendorName(a), transport::VendorName(b));
         std::fprintf(stderr, ", %s", name.c_str());
-        rows.push_back(
-            {name, payload, AnyactRoundTrips(a, b, domain++, payload, o.samples, o.warmup)});
+        rows.push_back({name, payload,
+                        AnyactRoundTrips(a, b, domain++, payload, o.samples, o.warmup, discovery)});
       }
     }
     std::fprintf(stderr, "\n");
@@ -126,11 +141,14 @@ int RunBench(const BenchOptions& o) {
 }  // namespace
 
 std::vector<double> AnyactRoundTrips(Vendor ping, Vendor pong, uint32_t domain, size_t payload,
-                                     int samples, int warmup) {
-  auto child = core::Subprocess::Start(
-      {core::SelfExecutable(), "bench", "transport", "--role", "pong", "--vendor",
-       std::string(transport::VendorName(pong)), "--domain", std::to_string(domain)});
-  auto p = transport::Participant::Create(Config(ping, domain));
+                                     int samples, int warmup, transport::Discovery discovery) {
+  const std::string discovery_name =
+      discovery == transport::Discovery::kNetwork ? "network" : "loopback";
+  auto child =
+      core::Subprocess::Start({core::SelfExecutable(), "bench", "transport", "--role", "pong",
+                               "--vendor", std::string(transport::VendorName(pong)), "--domain",
+                               std::to_string(domain), "--discovery", discovery_name});
+  auto p = transport::Participant::Create(Config(ping, domain, discovery));
   std::mutex mu;
   std::condition_variable cv;
   uint64_t last = UINT64_MAX;
@@ -173,10 +191,16 @@ void RegisterBench(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--domain", o->domain, "first DDS domain id used (one per row)")
       ->capture_default_str();
+  sub->add_option("--dds", o->vendors, "DDS vendors, each paired with each: fastdds, cyclonedds")
+      ->capture_default_str();
+  sub->add_option("--discovery", o->discovery,
+                  "anyact rows: loopback (unicast on 127.0.0.1) or network (multicast)")
+      ->capture_default_str();
   sub->add_option("--role", o->role)->group("");  // internal: the pong processes
   sub->add_option("--vendor", o->vendor)->group("");
   SetAction(sub, [o] { return RunBench(*o); });
   RegisterBenchE2e(bench);
+  RegisterBenchLiveliness(bench);
 }
 
 }  // namespace anyact::tools

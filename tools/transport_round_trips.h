@@ -11,7 +11,8 @@
 namespace anyact::tools {
 
 // Microseconds per round trip; fewer than `samples` when some were lost.
-std::vector<double> AnyactRoundTrips(transport::Vendor ping, transport::Vendor pong,
-                                     uint32_t domain, size_t payload, int samples, int warmup);
+std::vector<double> AnyactRoundTrips(
+    transport::Vendor ping, transport::Vendor pong, uint32_t domain, size_t payload, int samples,
+    int warmup, transport::Discovery discovery = transport::Discovery::kLoopback);
 
 }  // namespace anyact::tools

@@ -12,7 +12,8 @@ namespace anyact::tools {
 
 void RegisterEcho(CLI::App& app);
 void RegisterBench(CLI::App& app);
-void RegisterBenchE2e(CLI::App* bench);  // under `bench`, by RegisterBench
+void RegisterBenchE2e(CLI::App* bench);         // under `bench`, by RegisterBench
+void RegisterBenchLiveliness(CLI::App* bench);  // under `bench`, by RegisterBench
 void RegisterSim(CLI::App& app);
 void RegisterSimArm(CLI::App* sim);
 void RegisterDatagen(CLI::App& app);

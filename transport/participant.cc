@@ -22,8 +22,7 @@ Discovery ParseDiscovery(std::string_view text) {
 }
 
 void Validate(const ParticipantConfig& config) {
-  // Both vendors map domain d to UDP ports 7400 + 250 d + ...; above 229 they overflow 65535.
-  if (config.domain_id > 229) {
+  if (config.domain_id > kMaxDomainId) {
     throw core::ConfigError("dds", "domain_id", std::to_string(config.domain_id),
                             "must be in 0..229");
   }

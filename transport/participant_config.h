@@ -15,6 +15,9 @@ enum class Vendor { kFastDds, kCycloneDds };
 // interfaces, plus any unicast peers given.
 enum class Discovery { kLoopback, kNetwork };
 
+// Both vendors map domain d to UDP ports 7400 + 250 d + ...; above 229 they overflow 65535.
+inline constexpr uint32_t kMaxDomainId = 229;
+
 struct ParticipantConfig {
   Vendor vendor = Vendor::kCycloneDds;
   uint32_t domain_id = 0;  // 0..229

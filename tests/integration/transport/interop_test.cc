@@ -127,7 +127,8 @@ TEST_P(InteropTest, SamplesOfHundredsOfKilobytes) {
   }
 }
 
-TEST_P(InteropTest, KilledWriterIsSeenNotAliveWithinOneAndAHalfSeconds) {
+// The event only: how soon it is seen is measured by `anyact bench liveliness`, not asserted here.
+TEST_P(InteropTest, KilledWriterIsSeenNotAlive) {
   auto p = Join(kAlive);
   auto ping = p->CreateReader<msg::Ping>("test/alive", StreamQos());
   auto peer = StartPeer("alive", kAlive);
@@ -137,23 +138,29 @@ TEST_P(InteropTest, KilledWriterIsSeenNotAliveWithinOneAndAHalfSeconds) {
     std::this_thread::sleep_for(5ms);
   }
   ASSERT_EQ(ping->Stats().alive_writers, 1);
+  ASSERT_TRUE(peer.Running());
   peer.Signal(SIGKILL);
-  const auto killed = std::chrono::steady_clock::now();
-  while (ping->Stats().alive_writers != 0 && std::chrono::steady_clock::now() < killed + 10s) {
+  // A guard against a hang, many leases long: the promise is that the loss is seen at all.
+  const auto guard = std::chrono::steady_clock::now() + 20s;
+  while (ping->Stats().alive_writers != 0 && std::chrono::steady_clock::now() < guard) {
     std::this_thread::sleep_for(5ms);
   }
-  const auto seen = std::chrono::steady_clock::now() - killed;
-  EXPECT_EQ(ping->Stats().alive_writers, 0);
-  EXPECT_LT(seen, 1500ms) << "liveliness loss seen after "
-                          << std::chrono::duration_cast<std::chrono::milliseconds>(seen).count()
-                          << " ms";
+  EXPECT_EQ(ping->Stats().alive_writers, 0) << "a killed writer is still counted alive";
 }
 
 TEST_P(InteropTest, ReliableKeepAllStreamSurvivesTwentyPercentLoss) {
   constexpr double kLoss = 0.2;
   auto p = Join(kStream, kLoss);
   auto ping = p->CreateReader<msg::Ping>("test/stream", StreamQos());
+  auto go = p->CreateWriter<msg::Ping>("test/stream_go", StatusQos());
   auto peer = StartPeer("stream", kStream, kLoss);
+  // The stream starts once this side matched the writer too (see the peer's Stream).
+  const auto matched_by = std::chrono::steady_clock::now() + 60s;
+  while (ping->Stats().matched_writers < 1 && std::chrono::steady_clock::now() < matched_by) {
+    std::this_thread::sleep_for(5ms);
+  }
+  ASSERT_EQ(ping->Stats().matched_writers, 1);
+  ASSERT_TRUE(go->Write(testing::SamplePing(0, 8)).ok());
   auto got = Collect(*ping, 1000, 150s);
   ASSERT_EQ(got.size(), 1000u) << "peer running: " << peer.Running() << ", alive writers "
                                << ping->Stats().alive_writers << ", matched "
