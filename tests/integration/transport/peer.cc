@@ -77,8 +77,21 @@ void Big(Participant& p) {
   std::this_thread::sleep_for(std::chrono::hours(1));
 }
 
+// A volatile reader that matches the writer after the first samples went out starts at the next
+// one (Cyclone's rule), and 20% loss delays discovery one way more than the other. So the stream
+// starts when the reader says it matched, on a transient-local topic that a late reader still gets.
 void Stream(Participant& p) {
   auto ping = Open<msg::Ping>(p, "test/stream");
+  auto go = p.CreateReader<msg::Ping>("test/stream_go", StatusQos());
+  const auto end = std::chrono::steady_clock::now() + kMatchTimeout;
+  std::vector<msg::Ping> said;
+  while (said.empty() && std::chrono::steady_clock::now() < end) {
+    if (go->Wait(std::chrono::milliseconds(50))) go->Take(&said);
+  }
+  if (said.empty()) {
+    std::fprintf(stderr, "peer: the reader never said it matched\n");
+    std::exit(3);
+  }
   for (uint64_t i = 0; i < 1000; ++i) {
     // A full KEEP_ALL history blocks a write for max_blocking (5 s) and then refuses it: flow
     // control, not loss. On a loaded machine with 20% loss the acks can lag that long, so the
