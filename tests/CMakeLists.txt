@@ -14,6 +14,7 @@ anyact_warnings(transport_peer)
 
 anyact_test(transport_interop_test
   SOURCES integration/transport/interop_test.cc integration/transport/writer_test.cc
+          integration/transport/shared_memory_test.cc
   LIBS anyact_test_samples
   LABELS integration TIMEOUT 180)
 target_compile_definitions(transport_interop_test PRIVATE
