@@ -17,7 +17,9 @@ inline bool RunQuiet(const std::string& command) {
 class TwoHosts {
  public:
   explicit TwoHosts(int n) : a_(Name("a", n)), b_(Name("b", n)) {
-    const std::string va = "anyva" + std::to_string(n), vb = "anyvb" + std::to_string(n);
+    // Links live in the host's namespace until moved, so their names carry the pid too (15 chars).
+    const std::string id = std::to_string(getpid()) + "_" + std::to_string(n);
+    const std::string va = "ava" + id, vb = "avb" + id;
     const std::string net = "10.231." + std::to_string(n) + ".";
     ok_ = RunQuiet("ip netns add " + a_) && RunQuiet("ip netns add " + b_) &&
           RunQuiet("ip link add " + va + " type veth peer name " + vb) &&

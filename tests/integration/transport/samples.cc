@@ -3,6 +3,9 @@
 #include <cstdlib>
 #include <string>
 
+#include "core/error.h"
+#include "transport/participant_config.h"
+
 namespace anyact::testing {
 
 msg::Observation SampleObservation(uint32_t embodiment_id, uint32_t step) {
@@ -125,8 +128,24 @@ msg::Ping SamplePing(uint64_t seq, size_t payload_bytes) {
 }
 
 uint32_t TestDomain(uint32_t offset) {
-  const char* base = std::getenv("ANYACT_TEST_DOMAIN_BASE");
-  return static_cast<uint32_t>(base ? std::atoi(base) : 100) + offset;
+  const char* text = std::getenv("ANYACT_TEST_DOMAIN_BASE");
+  uint32_t base = 100;
+  if (text != nullptr && *text != '\0') {
+    char* end = nullptr;
+    const long v = std::strtol(text, &end, 10);
+    if (*end != '\0' || v < 0 || v > long{transport::kMaxDomainId - kMaxTestDomainOffset}) {
+      throw core::ConfigError(
+          "tests", "ANYACT_TEST_DOMAIN_BASE", text,
+          "must be in 0.." + std::to_string(transport::kMaxDomainId - kMaxTestDomainOffset) +
+              " (tests use base + 0.." + std::to_string(kMaxTestDomainOffset) + ")");
+    }
+    base = static_cast<uint32_t>(v);
+  }
+  if (offset > kMaxTestDomainOffset) {
+    throw core::ConfigError("tests", "domain offset", std::to_string(offset),
+                            "must be in 0.." + std::to_string(kMaxTestDomainOffset));
+  }
+  return base + offset;
 }
 
 }  // namespace anyact::testing
