@@ -44,9 +44,17 @@ TEST_P(EchoTest, PrintsSamplesOfAStandardTopicAndExits) {
 }
 
 TEST_P(EchoTest, UnknownTopicWithoutTypeIsAClearError) {
-  auto echo = core::Subprocess::Start({ANYACT_BIN, "echo", "no/such/topic", "--dds",
-                                       std::string(transport::VendorName(GetParam()))});
-  EXPECT_EQ(echo.Wait(30s), 2);  // bad configuration, reported on stderr
+  const std::string log = ::testing::TempDir() + "echo_unknown_" +
+                          std::string(transport::VendorName(GetParam())) + ".txt";
+  auto echo = core::Subprocess::Start({"/bin/sh", "-c",
+                                       std::string(ANYACT_BIN) + " echo no/such/topic --dds " +
+                                           std::string(transport::VendorName(GetParam())) + " >" +
+                                           log + " 2>&1"});
+  EXPECT_EQ(echo.Wait(30s), 2);  // bad configuration
+  std::ifstream f(log);
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("topic=no/such/topic"), std::string::npos) << text;
+  EXPECT_NE(text.find("give --type"), std::string::npos) << text;
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, EchoTest,

@@ -274,6 +274,7 @@ TEST_F(LamToolsTest, BadInputIsAConfigErrorNamingTheKey) {
       Run(Train("2", "bad", {"--init", "s1", "--tc-init", "fresh", "--ti-encoder", "shared"})),
       2);  // a fresh TC encoder needs the frozen copy beside it
   EXPECT_NE(Slurp(last_log_).find("--tc-init"), std::string::npos) << Slurp(last_log_);
+  EXPECT_NE(Slurp(last_log_).find("--tc-init"), std::string::npos) << Slurp(last_log_);
   EXPECT_EQ(Run(Train("2", "bad2", {"--init", dir_ + "/genie_missing"})), 1);
   EXPECT_NE(Slurp(last_log_).find("genie_missing"), std::string::npos) << Slurp(last_log_);
 }

@@ -143,8 +143,13 @@ TEST(LaunchNetworkTest, RobotsOnAnotherHostReachTheServer) {
 TEST(LaunchFileTest, BadKeyIsAConfigErrorNamingIt) {
   const std::string file = ::testing::TempDir() + "bad_launch.yaml";
   std::ofstream(file) << "processes:\n  - {name: a, verb: serve, vendor: fastdds}\n";
-  auto launch = core::Subprocess::Start({ANYACT_BIN, "launch", file}, file + ".out");
+  auto launch = core::Subprocess::Start(
+      {"/bin/sh", "-c", std::string(ANYACT_BIN) + " launch " + file + " >" + file + ".out 2>&1"});
   EXPECT_EQ(launch.Wait(30s), 2);
+  std::ifstream f(file + ".out");
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("processes[0].vendor"), std::string::npos) << text;
+  EXPECT_NE(text.find("unknown key"), std::string::npos) << text;
 }
 
 }  // namespace

@@ -138,10 +138,13 @@ TEST(ValidateTest, UnknownEnumValuesAreRejected) {
   ExpectRejected(Validate(l), "precision = 7 is not a known value");
 }
 
+// The ids are on the wire and in recorded episodes, so they are pinned to FNV-1a's values
+// (computed outside this code base), not only compared with themselves.
 TEST(ValidateTest, EmbodimentIdFromNameIsStableAndNonZero) {
-  EXPECT_EQ(EmbodimentIdFromName("arm7_libero"), EmbodimentIdFromName("arm7_libero"));
+  EXPECT_EQ(EmbodimentIdFromName("arm7_libero"), 0x5f243e6eu);
+  EXPECT_EQ(EmbodimentIdFromName("arm7"), 0x58fb31a6u);
   EXPECT_NE(EmbodimentIdFromName("arm7_libero"), EmbodimentIdFromName("arm6_side"));
-  EXPECT_NE(EmbodimentIdFromName(""), 0u);
+  EXPECT_EQ(EmbodimentIdFromName(""), 0x811c9dc5u);
 }
 
 }  // namespace

@@ -41,6 +41,20 @@ TEST(EpisodesTest, UnseenHousesAreNeverTrainingHouses) {
   for (uint64_t h : specs[2].houses) {
     EXPECT_EQ(std::count(specs[0].houses.begin(), specs[0].houses.end(), h), 0);
   }
+  // The generated episodes, not only the specs: the houses they are actually set in.
+  auto houses = [](const std::string& split) {
+    std::set<uint64_t> out;
+    for (const Episode& e : GenerateSplit(Small(split)).episodes) out.insert(e.house_seed);
+    return out;
+  };
+  const std::set<uint64_t> train = houses("train"), seen = houses("val_seen"),
+                           unseen = houses("val_unseen");
+  ASSERT_GT(unseen.size(), 1u);
+  ASSERT_FALSE(seen.empty());
+  for (uint64_t h : unseen) EXPECT_EQ(train.count(h), 0u) << "val_unseen episode in house " << h;
+  const std::vector<uint64_t>& small_train = Small("train").houses;
+  const std::set<uint64_t> train_spec(small_train.begin(), small_train.end());
+  for (uint64_t h : seen) EXPECT_EQ(train_spec.count(h), 1u) << "val_seen house " << h;
 }
 
 TEST(EpisodesTest, EveryEpisodeHasThreeInstructionsAndAnExpertThatStopsAtTheGoal) {

@@ -71,15 +71,19 @@ TEST(FloorPlanTest, HousesHaveRealRoomsDoorsAndFurniture) {
 }
 
 TEST(WorldTest, SameSeedSameActionsSameFinalState) {
-  auto run = [](uint64_t seed) {
+  uint64_t start = 0;
+  auto run = [&start](uint64_t seed) {
     const FloorPlan plan = GenerateFloorPlan(seed);
     World world(plan);
     world.Reset(HallwayStart(plan));
+    start = world.StateHash();
     for (Action a : RandomActions(seed, 500)) world.Step(a);
     return world.StateHash();
   };
-  EXPECT_EQ(run(11), run(11));
-  EXPECT_NE(run(11), run(12));
+  const uint64_t a = run(11);
+  EXPECT_NE(a, start) << "500 steps left the state where it started: equal hashes prove nothing";
+  EXPECT_EQ(run(11), a);
+  EXPECT_NE(run(12), a);
 }
 
 TEST(WorldTest, ForwardMovesAQuarterMetreAndTurnsAreFifteenDegrees) {
