@@ -89,7 +89,7 @@ target_compile_definitions(tools_datagen_nav_test PRIVATE ANYACT_BIN="$<TARGET_F
 add_dependencies(tools_datagen_nav_test anyact)
 
 anyact_test(tools_datagen_arm_test
-  SOURCES integration/tools/datagen_arm_test.cc
+  SOURCES integration/tools/datagen_arm_test.cc integration/tools/eval_arm_test.cc
   LIBS anyact_datasets anyact_core
   LABELS integration TIMEOUT 600)
 target_compile_definitions(tools_datagen_arm_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
@@ -109,6 +109,7 @@ anyact_test(mujoco_arm_unit_test
           unit/sim_clients/mujoco_arm/arm_robot_test.cc
           unit/sim_clients/mujoco_arm/predicates_test.cc
           unit/sim_clients/mujoco_arm/arm_scene_test.cc
+          unit/sim_clients/mujoco_arm/scene_goal_test.cc
           unit/sim_clients/mujoco_arm/expert_episode_test.cc
           unit/sim_clients/mujoco_arm/perturbation_test.cc
           unit/sim_clients/mujoco_arm/embodiment_spec_test.cc
