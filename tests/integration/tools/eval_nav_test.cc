@@ -7,6 +7,10 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -95,6 +99,32 @@ TEST(EvalNavTest, TrajectoriesAloneRecomputeEveryMetric) {
     }
   }
   EXPECT_GT(checked, 0u);
+  // The printed table parses, and its SR column is the trajectories' mean: the expert's is 1.
+  std::ifstream printed(dir + ".eval.txt");
+  std::map<std::string, double> sr_printed;
+  for (std::string line; std::getline(printed, line);) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string c; std::getline(row, c, '|');) cells.push_back(c);
+    if (cells.size() != 11 || cells[1].find("agent") != std::string::npos ||
+        cells[1].find("---") != std::string::npos) {
+      continue;
+    }
+    auto trim = [](std::string c) { return c.substr(1, c.size() - 2); };
+    sr_printed[trim(cells[1]) + "/" + trim(cells[2])] = std::stod(cells[5]);
+  }
+  ASSERT_EQ(sr_printed.size(), 6u) << "the table did not parse";
+  EXPECT_EQ(sr_printed.at("expert/VLN-CE"), 1.0);
+  for (const json& run : t["runs"]) {
+    double sum = 0;
+    for (const json& e : run["episodes"]) sum += e["metrics"]["sr"].get<double>();
+    const std::string key =
+        run["agent"].get<std::string>() + "/" +
+        (run["protocol"].get<std::string>() == "vln_ce" ? "VLN-CE"
+                                                        : "UniVLA (ends at oracle success)");
+    ASSERT_EQ(sr_printed.count(key), 1u) << key;
+    EXPECT_NEAR(sr_printed.at(key), sum / run["episodes"].size(), 5e-4) << key;
+  }
   // An existing file is not replaced without --force.
   auto again = core::Subprocess::Start({ANYACT_BIN, "eval", "nav", "--episodes", dir + "/r2r",
                                         "--split", "val_unseen", "--trajectories", file},
