@@ -213,3 +213,12 @@ anyact_test(new_robot_test
 target_compile_definitions(new_robot_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>"
                            ANYACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(new_robot_test anyact)
+
+# Every verb's bad option values: exit code 2 and a message naming the option, before any work.
+anyact_test(tools_bad_options_test
+  SOURCES integration/tools/bad_options_test.cc
+  LIBS anyact_test_samples
+  LABELS integration TIMEOUT 300)
+target_compile_definitions(tools_bad_options_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>"
+                           ANYACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(tools_bad_options_test anyact)

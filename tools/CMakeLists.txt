@@ -11,7 +11,7 @@ target_link_libraries(anyact PRIVATE anyact_lam)
 # The distributed system's verbs: the server, a robot client, models folders, launch files.
 target_sources(anyact PRIVATE serve.cc client.cc top.cc models_init.cc instruction_texts.cc launch.cc launch_file.cc
   eval_episodes.cc episode_videos.cc eval_offline.cc eval_open_loop.cc eval_live.cc datagen_robot.cc
-  new_robot.cc bench_e2e.cc bench_liveliness.cc)
+  new_robot.cc bench_e2e.cc bench_liveliness.cc output_paths.cc)
 target_link_libraries(anyact PRIVATE anyact_policy_server anyact_sdk anyact_robots anyact_decoders anyact_policy
                       yaml-cpp)
 # Manifests record the revision of the tree the binary was built from.

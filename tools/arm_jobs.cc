@@ -1,8 +1,13 @@
 #include "tools/arm_jobs.h"
 
+#include <signal.h>
+
 #include <cstdio>
+#include <fstream>
+#include <thread>
 
 #include "core/error.h"
+#include "core/progress.h"
 #include "core/random.h"
 #include "core/subprocess.h"
 #include "sim_clients/mujoco_arm/arm_design.h"
@@ -18,7 +23,8 @@ void AddArmJobOptions(CLI::App* sub, ArmJobOptions* o) {
       ->capture_default_str();
   sub->add_option("--suite", o->suites, "spatial, object, goal, long, or all")
       ->capture_default_str();
-  sub->add_option("--task", o->tasks, "tasks in the suite (default: all ten)");
+  sub->add_option("--task", o->tasks, "tasks in the suite (default: all ten)")
+      ->check(CLI::Range(0, 9));
   if (o->demos) {
     sub->add_option("--demos", o->inits,
                     "demos per task, from initial states disjoint from the evaluation's")
@@ -27,8 +33,11 @@ void AddArmJobOptions(CLI::App* sub, ArmJobOptions* o) {
     sub->add_option("--inits", o->inits, "evaluation initial states 0..N-1 of each task")
         ->capture_default_str();
   }
-  sub->add_option("--workers", o->workers, "worker processes")->capture_default_str();
-  sub->add_option("--shard", o->shard, "k/n: run every n-th job from k (set for workers)");
+  sub->add_option("--workers", o->workers, "worker processes")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  sub->add_option("--shard", o->shard, "k/n: run every n-th job from k (set for workers)")
+      ->group("");  // internal: the workers' own option, kept out of --help
   sub->add_option("--variation", o->variation,
                   "demonstrator variation of the expert, 0 (exact plans) to 1")
       ->capture_default_str()
@@ -109,7 +118,18 @@ std::vector<ArmJob> ShardJobs(const std::vector<ArmJob>& jobs, const std::string
   return mine;
 }
 
-bool RunShards(int workers, const std::string& out_prefix) {
+namespace {
+
+int64_t CountJobLines(const std::string& path) {
+  std::ifstream in(path);
+  int64_t n = 0;
+  for (std::string line; std::getline(in, line);) n += line.rfind("job ", 0) == 0 ? 1 : 0;
+  return n;
+}
+
+}  // namespace
+
+int RunShards(int workers, const std::string& out_prefix, const std::string& label, int64_t jobs) {
   std::vector<std::string> args = CommandLine();
   args[0] = core::SelfExecutable();
   std::vector<core::Subprocess> children;
@@ -119,9 +139,31 @@ bool RunShards(int workers, const std::string& out_prefix) {
     a.push_back(std::to_string(k) + "/" + std::to_string(workers));
     children.push_back(core::Subprocess::Start(a, out_prefix + "." + std::to_string(k)));
   }
-  bool ok = true;
-  for (auto& c : children) ok &= c.Wait(std::chrono::hours(24)) == 0;
-  return ok;
+  core::Progress bar(label, jobs);
+  int failed = -1, code = 0;
+  for (bool running = true; running;) {
+    running = false;
+    int64_t done = 0;
+    for (int k = 0; k < workers; ++k) {
+      if (children[k].Running()) {
+        running = true;
+      } else if (const int c = children[k].Wait(std::chrono::seconds(0)); c != 0 && failed < 0) {
+        failed = k;
+        code = c;
+        for (auto& other : children) other.Signal(SIGTERM);  // the rest would only add to fix
+      }
+      done += CountJobLines(out_prefix + "." + std::to_string(k));
+    }
+    bar.Update(done);
+    if (running) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  if (failed >= 0) {
+    const std::string how = code > 128 ? "was killed by signal " + std::to_string(code - 128)
+                                       : "ended with exit code " + std::to_string(code);
+    std::fprintf(stderr, "%s: worker %d of %d %s (its error is above); the others were stopped\n",
+                 label.c_str(), failed, workers, how.c_str());
+  }
+  return code;
 }
 
 bool SceneForJob(const ArmJob& job, std::unique_ptr<arm::ArmScene>* scene) {

@@ -47,8 +47,11 @@ sim::arm::ExpertParams ExpertParamsFor(const ArmJob& job, const ArmJobOptions& o
 sim::arm::PerturbationParams PerturbationFor(const ArmJob& job, const ArmJobOptions& o);
 
 // Re-runs this program's command line once per worker with `--shard k/n` appended, each
-// worker's stdout to out_prefix + ".k"; waits for all. Returns false if any worker failed.
-bool RunShards(int workers, const std::string& out_prefix);
+// worker's stdout to out_prefix + ".k", their stderr on this terminal. One progress bar, `label`,
+// counts the `jobs` jobs over every worker: the lines a worker prints beginning with "job ".
+// Returns 0 when every worker succeeded; otherwise the first failing worker's exit code, after
+// stopping the others and saying which worker ended how.
+int RunShards(int workers, const std::string& out_prefix, const std::string& label, int64_t jobs);
 
 // Makes *scene the job's embodiment and task, rebuilding it only when they change (jobs come
 // sorted, so a worker builds each task's model once). Returns true when it was rebuilt.

@@ -333,21 +333,30 @@ void RegisterBenchE2e(CLI::App* bench) {
   auto o = std::make_shared<E2eOptions>();
   sub->add_option("--models", o->models, "models folder (server and decoders)")
       ->capture_default_str();
-  sub->add_option("--robots", o->robots, "robot counts to run")->capture_default_str();
+  sub->add_option("--robots", o->robots, "robot counts to run")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
   sub->add_option("--dds", o->dds, "cyclonedds, fastdds, mixed (server on Fast DDS)")
       ->capture_default_str();
   sub->add_option("--batching", o->batching, "on (--max-batch 16), off (--max-batch 1)")
       ->capture_default_str();
   sub->add_option("--embodiments", o->embodiments, "robots, in turn")->capture_default_str();
-  sub->add_option("--steps", o->steps, "steps per robot")->capture_default_str();
-  sub->add_option("--threads", o->threads, "the server's compute threads")->capture_default_str();
+  sub->add_option("--steps", o->steps, "steps per robot")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  sub->add_option("--threads", o->threads, "the server's compute threads")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
   sub->add_option("--active-window-ms", o->active_window_ms,
                   "the server's: a batch goes at once when every robot heard from is in it")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0, 3600000));
   sub->add_option("--samples", o->samples, "bare forward passes per batch size")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
   sub->add_option("--domain", o->domain, "first DDS domain id (one per setting)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0, 229));
   sub->add_option("--out", o->out, "folder for the table, plot, logs and timings")
       ->capture_default_str();
   SetAction(sub, [o] { return RunE2e(*o); });

@@ -139,9 +139,12 @@ void RegisterBenchLiveliness(CLI::App* bench) {
   auto* sub = bench->add_subcommand(
       "liveliness", "How soon a killed writer is seen not alive, for every DDS vendor pair");
   auto o = std::make_shared<LivelinessOptions>();
-  sub->add_option("--kills", o->kills, "writers killed per vendor pair")->capture_default_str();
+  sub->add_option("--kills", o->kills, "writers killed per vendor pair")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   sub->add_option("--domain", o->domain, "first of the 4 DDS domain ids used (one per pair)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0, 229));
   sub->add_option("--role", o->role)->group("");  // internal: the writer processes
   sub->add_option("--vendor", o->vendor)->group("");
   SetAction(sub, [o] { return RunLiveliness(*o); });

@@ -185,14 +185,21 @@ void RegisterBench(CLI::App& app) {
   auto* sub = bench->add_subcommand(
       "transport", "Round-trip latency for every DDS vendor pair beside bare UDP and Cyclone");
   auto o = std::make_shared<BenchOptions>();
-  sub->add_option("--samples", o->samples, "round trips per row")->capture_default_str();
-  sub->add_option("--warmup", o->warmup, "round trips before measuring")->capture_default_str();
+  sub->add_option("--samples", o->samples, "round trips per row")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000000));
+  sub->add_option("--warmup", o->warmup, "round trips before measuring")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 10000000));
   sub->add_option("--payloads", o->payloads, "payload sizes in bytes (at most 65507)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 65507));
   sub->add_option("--domain", o->domain, "first DDS domain id used (one per row)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0, 229));
   sub->add_option("--dds", o->vendors, "DDS vendors, each paired with each: fastdds, cyclonedds")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fastdds", "cyclonedds"}));
   sub->add_option("--discovery", o->discovery,
                   "anyact rows: loopback (unicast on 127.0.0.1) or network (multicast)")
       ->capture_default_str();

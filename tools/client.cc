@@ -22,6 +22,7 @@
 #include "tools/dds_options.h"
 #include "tools/episode_videos.h"
 #include "tools/eval_episodes.h"
+#include "tools/output_paths.h"
 #include "tools/stop_signals.h"
 #include "tools/verbs.h"
 
@@ -140,6 +141,9 @@ int RunClient(const ClientOptions& o) {
     throw core::ConfigError("command line", "--deadline-ms", std::to_string(o.deadline_ms),
                             "must be at least 1");
   const sdk::ClockMode clock = sdk::ParseClockMode(o.clock);
+  if (!o.record.empty()) CheckOutputFile("client", "--record", o.record);
+  if (!o.video.empty()) CheckOutputFolder("client", "--video", o.video);
+  if (!o.timings.empty()) CheckOutputFile("client", "--timings", o.timings, {".csv"});
   embodiments::RobotOptions ro{.suite = spec.navigates() ? o.set.nav : o.set.suite,
                                .nav_episodes = o.set.episodes,
                                .nav_scale = o.set.nav_scale,
@@ -215,10 +219,12 @@ void RegisterClient(CLI::App& app) {
       ->capture_default_str();
   AddEnsembleDecayOption(sub, &o->ensemble_decay);
   sub->add_option("--deadline-ms", o->deadline_ms, "hold when a reply is later than this")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 600000));
   sub->add_option("--instance", o->instance,
                   "a second (third, ...) robot of this embodiment: its own id on the wire")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0, 255));
   sub->add_option("--video", o->video, "write every episode's camera view as an mp4 into DIR");
   sub->add_option("--record", o->record,
                   "write every episode as a demo (frames, proprio, applied actions, the policy's "

@@ -15,13 +15,13 @@
 #include <tuple>
 
 #include "core/error.h"
-#include "core/progress.h"
 #include "learning/datasets/hdf5_dataset.h"
 #include "sim_clients/mujoco_arm/expert_episode.h"
 #include "sim_clients/mujoco_arm/suites.h"
 #include "tools/arm_jobs.h"
 #include "tools/arm_options.h"
 #include "tools/dataset_settings.h"
+#include "tools/output_paths.h"
 #include "tools/verbs.h"
 #include "transport/messages.h"
 
@@ -102,11 +102,8 @@ int RunWorker(const DatagenArmOptions& o, int k) {
   auto writer = fs::exists(part) ? learning::DatasetWriter::Append(part)
                                  : learning::DatasetWriter::Create(part, SettingsOf(o));
   std::ofstream failed(part + ".failed", std::ios::app);
-  std::unique_ptr<core::Progress> bar;
-  if (k == 0) bar = std::make_unique<core::Progress>("datagen arm (worker 0)", todo.size());
   std::unique_ptr<arm::ArmScene> scene;
   std::unique_ptr<arm::OffscreenRenderer> renderer;
-  int n = 0;
   for (const ArmJob& j : todo) {
     if (SceneForJob(j, &scene)) {
       renderer.reset();  // one GL context at a time
@@ -137,7 +134,10 @@ int RunWorker(const DatagenArmOptions& o, int k) {
       failed << j.embodiment << ' ' << j.suite << ' ' << j.task << ' ' << j.init << ' '
              << (r.success ? "replay" : "expert") << std::endl;
     }
-    if (bar) bar->Update(++n);
+    // The parent's progress bar counts these lines.
+    std::printf("job %s %s %d %d %s\n", j.embodiment.c_str(), j.suite.c_str(), j.task, j.init,
+                r.success && demo.success ? "kept" : "dropped");
+    std::fflush(stdout);
   }
   writer.Close();
   return 0;
@@ -154,8 +154,7 @@ int Run(const DatagenArmOptions& o) {
   }
   const std::vector<ArmJob> jobs = ListArmJobs(o.jobs);
   // The output's folder is made here, as the other verbs do, not left for a worker to fail on.
-  const fs::path parent = fs::path(o.out).parent_path();
-  if (!parent.empty()) fs::create_directories(parent);
+  CheckOutputFile("datagen arm", "--out", o.out);
   const Settings settings = SettingsOf(o);
   CheckSettings("datagen arm", o.out, settings);
   for (int k = 0; k < 64; ++k) CheckSettings("datagen arm", PartPath(o.out, k), settings);
@@ -168,8 +167,15 @@ int Run(const DatagenArmOptions& o) {
     std::printf("datagen arm: resuming, %d of %zu jobs were already done\n", already, jobs.size());
   }
   const auto start = std::chrono::steady_clock::now();
-  if (!RunShards(o.jobs.workers, o.out + ".log")) {
-    std::fprintf(stderr, "datagen arm: a worker failed; rerun the same command to resume\n");
+  if (const int code = RunShards(o.jobs.workers, o.out + ".log", "datagen arm",
+                                 static_cast<int64_t>(jobs.size()) - already);
+      code != 0) {
+    // A bad setting fails the same way again; an interrupted or crashed worker resumes.
+    if (code == 2) return 2;
+    std::fprintf(stderr,
+                 "datagen arm: the demos written so far are kept in the part files beside %s; "
+                 "rerun the same command to resume\n",
+                 o.out.c_str());
     return 1;
   }
   const double seconds =

@@ -12,6 +12,7 @@
 #include "sim_clients/planar_nav/episode_io.h"
 #include "sim_clients/planar_nav/instructions.h"
 #include "tools/datagen_robot.h"
+#include "tools/output_paths.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
@@ -63,6 +64,7 @@ int Run(const NavEpisodeOptions& o) {
     throw core::ConfigError("datagen nav-episodes", "--scale", std::to_string(o.scale),
                             "must be in (0, 1]");
   }
+  CheckOutputFolder("datagen nav-episodes", "--out", o.out);
   std::vector<nav::Split> splits;
   for (const nav::SplitSpec& spec : nav::DefaultSplits(o.scale)) {
     core::Progress progress(spec.name + " paths", (spec.episodes + 2) / 3);
@@ -88,7 +90,8 @@ void RegisterDatagen(CLI::App& app) {
   auto o = std::make_shared<NavEpisodeOptions>();
   sub->add_option("--out", o->out, "output folder")->capture_default_str();
   sub->add_option("--scale", o->scale, "share of R2R's split sizes (10,819 / 778 / 1,839)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 1.0));
   SetAction(sub, [o] { return Run(*o); });
   RegisterDatagenNav(datagen);
   RegisterDatagenArm(datagen);

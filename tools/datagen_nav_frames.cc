@@ -16,6 +16,7 @@
 #include "sim_clients/planar_nav/walkers.h"
 #include "tools/dataset_settings.h"
 #include "tools/nav_options.h"
+#include "tools/output_paths.h"
 #include "tools/verbs.h"
 #include "transport/messages.h"
 
@@ -80,8 +81,7 @@ int Run(const DatagenNavOptions& o) {
                              {"size", std::to_string(o.size)},
                              {"distractors", std::to_string(o.distractors)}};
   CheckSettings("datagen nav", o.out, settings);
-  const std::filesystem::path parent = std::filesystem::path(o.out).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
+  CheckOutputFile("datagen nav", "--out", o.out);
   Settings attributes = settings;
   attributes["env"] = "planar_nav";
   auto writer = std::filesystem::exists(o.out) ? learning::DatasetWriter::Append(o.out)
@@ -116,7 +116,8 @@ void RegisterDatagenNav(CLI::App* datagen) {
   auto o = std::make_shared<DatagenNavOptions>();
   AddEpisodeOptions(sub, &o->episodes, &o->split);
   sub->add_option("--out", o->out, "output HDF5 file (appended to if it exists)")->required();
-  sub->add_option("--limit", o->limit, "only the first N episodes (0: all)");
+  sub->add_option("--limit", o->limit, "only the first N episodes (0: all)")
+      ->check(CLI::Range(0, 100000000));
   sub->add_option("--size", o->size, "camera image size in pixels")->capture_default_str();
   AddWalkersOption(sub, &o->distractors);
   SetAction(sub, [o] { return Run(*o); });

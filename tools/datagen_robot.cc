@@ -17,6 +17,7 @@
 #include "embodiments/robots.h"
 #include "embodiments/sdk/episode_recorder.h"
 #include "embodiments/sdk/runner.h"
+#include "tools/output_paths.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
@@ -36,6 +37,7 @@ struct DatagenRobotOptions {
 
 void Check(const DatagenRobotOptions& o, const sdk::EmbodimentSpec& spec) {
   if (o.out.empty()) throw core::ConfigError("command line", "--out", "", "names the .h5 to write");
+  CheckOutputFile("datagen robot", "--out", o.out);
   if (spec.navigates() && !o.suite.empty())
     throw core::ConfigError("command line", "--suite", o.suite,
                             spec.name + " navigates: give --nav SPLIT instead");
@@ -138,7 +140,8 @@ void RegisterDatagenRobot(CLI::App* datagen) {
       ->capture_default_str()
       ->check(CLI::Range(1e-4, 1.0));
   sub->add_option("--tasks", o->tasks, "task ids (navigation: episode indices); default all")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(CLI::Range(0, 100000000));
   sub->add_option("--demos", o->demos, "demos to write")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000000));

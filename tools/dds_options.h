@@ -18,14 +18,17 @@ struct DdsOptions {
 inline void AddDdsOptions(CLI::App* app, DdsOptions* o) {
   app->add_option("--dds", o->vendor, "DDS vendor: fastdds or cyclonedds")
       ->envname("ANYACT_DDS")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fastdds", "cyclonedds"}));
   app->add_option("--domain", o->domain, "DDS domain id (0..229)")
       ->envname("ANYACT_DOMAIN")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0, 229));
   app->add_option("--discovery", o->discovery,
                   "loopback (unicast on 127.0.0.1) or network (multicast on the interfaces)")
       ->envname("ANYACT_DISCOVERY")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::IsMember({"loopback", "network"}));
 }
 
 inline transport::ParticipantConfig ToConfig(const DdsOptions& o, const std::string& name) {

@@ -76,8 +76,10 @@ void RegisterEcho(CLI::App& app) {
   sub->add_option("topic", o->topic, "topic name, e.g. anyact/v1/observation")->required();
   sub->add_option("--type", o->type, "message type, for a topic that is not a standard one");
   sub->add_option("--qos", o->qos, "QoS profile (default: the topic's own)");
-  sub->add_option("--count", o->count, "exit after this many samples (0: run until Ctrl-C)");
-  sub->add_option("--timeout", o->timeout_s, "exit after this many seconds (0: no limit)");
+  sub->add_option("--count", o->count, "exit after this many samples (0: run until Ctrl-C)")
+      ->check(CLI::Range(0, 2147483647));
+  sub->add_option("--timeout", o->timeout_s, "exit after this many seconds (0: no limit)")
+      ->check(CLI::Range(0.0, 1e9));
   AddDdsOptions(sub, &o->dds);
   SetAction(sub, [o] {
     StopOnSignals();

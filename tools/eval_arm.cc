@@ -9,7 +9,6 @@
 #include <memory>
 #include <sstream>
 
-#include "core/progress.h"
 #include "sim_clients/mujoco_arm/expert_episode.h"
 #include "sim_clients/mujoco_arm/suites.h"
 #include "tools/arm_jobs.h"
@@ -31,11 +30,8 @@ struct Tally {
 };
 
 // Runs jobs and prints one line per episode: job <embodiment> <suite> <task> <init> <ok> <steps>.
-void RunJobs(const std::vector<ArmJob>& jobs, const ArmJobOptions& o, bool progress) {
-  std::unique_ptr<core::Progress> bar;
-  if (progress) bar = std::make_unique<core::Progress>("eval arm-expert", jobs.size());
+void RunJobs(const std::vector<ArmJob>& jobs, const ArmJobOptions& o) {
   std::unique_ptr<arm::ArmScene> scene;  // rebuilt when the embodiment or task changes
-  int done = 0;
   for (const ArmJob& j : jobs) {
     SceneForJob(j, &scene);
     const arm::EpisodeResult r =
@@ -43,22 +39,24 @@ void RunJobs(const std::vector<ArmJob>& jobs, const ArmJobOptions& o, bool progr
     std::printf("job %s %s %d %d %d %d\n", j.embodiment.c_str(), j.suite.c_str(), j.task, j.init,
                 r.success ? 1 : 0, r.steps);
     std::fflush(stdout);
-    if (bar) bar->Update(++done);
   }
 }
 
 int Run(const EvalArmOptions& o) {
   const std::vector<ArmJob> all = ListArmJobs(o.jobs);
   if (!o.jobs.shard.empty()) {
-    RunJobs(ShardJobs(all, o.jobs.shard), o.jobs, o.jobs.shard.rfind("0/", 0) == 0);
+    RunJobs(ShardJobs(all, o.jobs.shard), o.jobs);
     return 0;
   }
   const std::string prefix =
       (std::filesystem::temp_directory_path() / ("anyact-eval-arm-" + std::to_string(getpid())))
           .string();
-  if (!RunShards(o.jobs.workers, prefix)) {
-    std::fprintf(stderr, "eval arm-expert: a worker failed\n");
-    return 1;
+  if (const int code =
+          RunShards(o.jobs.workers, prefix, "eval arm-expert", static_cast<int64_t>(all.size()));
+      code != 0) {
+    for (int k = 0; k < o.jobs.workers; ++k)
+      std::filesystem::remove(prefix + "." + std::to_string(k));
+    return code == 2 ? 2 : 1;
   }
   std::map<std::string, std::map<std::string, Tally>> table;  // embodiment -> suite
   std::map<std::string, Tally> tasks;                         // "emb suite task"

@@ -20,15 +20,19 @@ void AddEpisodeSetOptions(CLI::App* sub, EpisodeSetOptions* o) {
                   "navigation: a `datagen nav-episodes` folder (default: generated)");
   sub->add_option("--nav-scale", o->nav_scale,
                   "navigation without --episodes: share of R2R's episode counts")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 1.0));
   sub->add_option("--tasks", o->tasks, "task ids (navigation: episode indices); default all")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(CLI::Range(0, 100000000));
   sub->add_option("--trials", o->trials,
                   "arms: initial states per task; navigation: episodes when no --tasks")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000000));
   sub->add_option("--max-steps", o->max_steps,
                   "end episodes after this many steps (0: the suite's)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000000));
   sub->add_flag("--oracle-stop", o->oracle_stop,
                 "navigation: end at oracle success (UniVLA's protocol)");
 }
@@ -40,8 +44,11 @@ void AddEvalSetOptions(CLI::App* sub, EvalSetOptions* o) {
   sub->add_option("--seed", o->seed, "with an episode's ids, seeds the token draws")
       ->capture_default_str();
   sub->add_option("--temperature", o->temperature, "token sampling temperature (0: greedy)")
-      ->capture_default_str();
-  sub->add_option("--top-p", o->top_p, "nucleus sampling mass")->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
+  sub->add_option("--top-p", o->top_p, "nucleus sampling mass")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 1.0));
 }
 
 void AddEnsembleDecayOption(CLI::App* sub, double* decay) {

@@ -186,7 +186,8 @@ void RegisterEvalLive(CLI::App* eval) {
   sub->add_option("--run-dir", o->run_dir, "folder for the launch file and every process's log")
       ->capture_default_str();
   sub->add_option("--timeout", o->timeout_s, "stop everything after this many seconds (0: none)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e9));
   AddDdsOptions(sub, &o->dds);
   SetAction(sub, [o] {
     StopOnSignals();

@@ -10,6 +10,7 @@
 #include "sim_clients/planar_nav/episode_io.h"
 #include "sim_clients/planar_nav/evaluate.h"
 #include "tools/nav_options.h"
+#include "tools/output_paths.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
@@ -31,6 +32,7 @@ int Run(const EvalNavOptions& o) {
   if (!o.trajectories.empty() && std::filesystem::exists(o.trajectories) && !o.force)
     throw core::ConfigError("eval nav", "--trajectories", o.trajectories,
                             "exists: give another file, or --force to replace it");
+  if (!o.trajectories.empty()) CheckOutputFile("eval nav", "--trajectories", o.trajectories);
   const nav::Split split = nav::ReadSplit(o.episodes, o.split);
   std::vector<nav::TrajectoryRecord> records;
   const size_t n =
@@ -100,7 +102,8 @@ void RegisterEval(CLI::App& app) {
   auto o = std::make_shared<EvalNavOptions>();
   AddEpisodeOptions(sub, &o->episodes, &o->split);
   sub->add_option("--agents", o->agents, "expert, random, forward")->capture_default_str();
-  sub->add_option("--limit", o->limit, "only the first N episodes (0: all)");
+  sub->add_option("--limit", o->limit, "only the first N episodes (0: all)")
+      ->check(CLI::Range(0, 100000000));
   sub->add_option("--seed", o->seed, "seed of the random agent")->capture_default_str();
   sub->add_option("--trajectories", o->trajectories,
                   "write every scored episode's positions, geodesic distance to the goal per step "

@@ -180,7 +180,8 @@ void RegisterEvalOffline(CLI::App* eval) {
   sub->add_option("--embodiment", o->embodiment, "robot (a folder of embodiments/)");
   AddEvalSetOptions(sub, &o->set);
   sub->add_option("--workers", o->workers, "episodes run at once, one thread each")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
   sub->add_flag("--per-task", o->per_task, "also print the success rate of each task");
   sub->add_option("--render", o->render, "write every episode's camera view as an mp4 into DIR");
   AddEnsembleDecayOption(sub, &o->ensemble_decay);

@@ -103,8 +103,12 @@ void RegisterEvalOpenLoop(CLI::App* eval) {
   sub->add_option("--data", o->data, "an HDF5 dataset with frames")
       ->required()
       ->check(CLI::ExistingFile);
-  sub->add_option("--first", o->first, "first demo index")->capture_default_str();
-  sub->add_option("--demos", o->demos, "demos to read")->capture_default_str();
+  sub->add_option("--first", o->first, "first demo index")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000000));
+  sub->add_option("--demos", o->demos, "demos to read")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000000));
   SetAction(sub, [o] { return RunOpenLoop(*o); });
 }
 

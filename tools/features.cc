@@ -106,8 +106,12 @@ void RegisterFeatures(CLI::App& app) {
   sub->add_option("--data", o->data, "HDF5 datasets, written in place")
       ->required()
       ->check(CLI::ExistingFile);
-  sub->add_option("--batch", o->batch, "frames per forward pass")->capture_default_str();
-  sub->add_option("--threads", o->threads, "compute threads")->capture_default_str();
+  sub->add_option("--batch", o->batch, "frames per forward pass")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  sub->add_option("--threads", o->threads, "compute threads")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   sub->add_flag("--force", o->force, "replace a cache made by another backbone");
   SetAction(sub, [o] { return Run(*o); });
 }

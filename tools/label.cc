@@ -95,8 +95,12 @@ void RegisterLabel(CLI::App& app) {
   sub->add_option("--data", o->data, "HDF5 datasets, labelled in place")
       ->required()
       ->check(CLI::ExistingFile);
-  sub->add_option("--batch", o->batch, "frame pairs per forward pass")->capture_default_str();
-  sub->add_option("--threads", o->threads, "compute threads")->capture_default_str();
+  sub->add_option("--batch", o->batch, "frame pairs per forward pass")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  sub->add_option("--threads", o->threads, "compute threads")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   SetAction(sub, [o] { return Run(*o); });
 }
 

@@ -107,7 +107,8 @@ void RegisterLamCurves(CLI::App* lam) {
       ->check(CLI::ExistingDirectory);
   sub->add_option("--out", o->out, "PNG to write")->capture_default_str();
   sub->add_option("--tail", o->tail, "share of the last log windows the table averages")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 1.0));
   SetAction(sub, [o] { return RunCurves(*o); });
 }
 

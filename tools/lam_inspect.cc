@@ -143,12 +143,22 @@ void RegisterLamInspect(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingDirectory);
   sub->add_option("--data", o->data, "HDF5 datasets")->required()->check(CLI::ExistingFile);
-  sub->add_option("--threads", o->threads, "compute threads")->capture_default_str();
+  sub->add_option("--threads", o->threads, "compute threads")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   sub->add_option("--out", o->out, "PNG to write")->capture_default_str();
-  sub->add_option("--rows", o->rows, "token groups to show")->capture_default_str();
-  sub->add_option("--cols", o->cols, "pairs per group")->capture_default_str();
-  sub->add_option("--cell", o->cell, "pixels per frame")->capture_default_str();
-  sub->add_option("--stride", o->stride, "frames between pairs")->capture_default_str();
+  sub->add_option("--rows", o->rows, "token groups to show")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  sub->add_option("--cols", o->cols, "pairs per group")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  sub->add_option("--cell", o->cell, "pixels per frame")
+      ->capture_default_str()
+      ->check(CLI::Range(8, 1024));
+  sub->add_option("--stride", o->stride, "frames between pairs")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
   sub->add_option("--seed", o->seed, "which pairs of a group are shown")->capture_default_str();
   SetAction(sub, [o] { return Run(*o); });
   RegisterLamProbe(lam);

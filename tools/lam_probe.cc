@@ -151,11 +151,16 @@ void RegisterLamProbe(CLI::App* lam) {
   sub->add_option("--data", o->data, "HDF5 datasets with actions")
       ->required()
       ->check(CLI::ExistingFile);
-  sub->add_option("--stride", o->stride, "frames between pairs")->capture_default_str();
-  sub->add_option("--threads", o->threads, "compute threads")->capture_default_str();
+  sub->add_option("--stride", o->stride, "frames between pairs")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+  sub->add_option("--threads", o->threads, "compute threads")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   sub->add_option("--folds", o->folds,
                   "cross-validate: average the held-out scores of this many folds (1-5)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
   sub->add_flag("--dims", o->dims,
                 "also a table of each action dimension's R^2 and share of the variance");
   sub->add_flag("--pairs", o->pairs,

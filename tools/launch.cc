@@ -244,7 +244,8 @@ void RegisterLaunch(CLI::App& app) {
   sub->add_option("file", o->file, "launch file, e.g. launch/demo.yaml")->required();
   sub->add_option("--logs", o->logs, "folder for each process's log")->capture_default_str();
   sub->add_option("--timeout", o->timeout_s, "stop everything after this many seconds (0: none)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e9));
   AddDdsOptions(sub, &o->dds);
   SetAction(sub, [o] {
     StopOnSignals();

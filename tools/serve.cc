@@ -34,21 +34,28 @@ void RegisterServe(CLI::App& app) {
   auto o = std::make_shared<ServeOptions>();
   sub->add_option("--models", o->models, "models folder (manifest.yaml)")->capture_default_str();
   sub->add_option("--max-batch", o->max_batch, "requests served in one forward pass at most")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   sub->add_option("--max-wait-us", o->max_wait_us,
                   "how long the oldest request waits for others to join its batch")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0, 10000000));
   sub->add_option("--active-window-ms", o->active_window_ms,
                   "a batch goes at once when every robot heard from within this window has a "
                   "request in it (0: always wait --max-wait-us)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0, 3600000));
   sub->add_option("--temperature", o->temperature, "token sampling temperature (0: greedy)")
-      ->capture_default_str();
-  sub->add_option("--top-p", o->top_p, "nucleus sampling mass")->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
+  sub->add_option("--top-p", o->top_p, "nucleus sampling mass")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 1.0));
   sub->add_option("--seed", o->seed, "with a request's ids, seeds its token draws")
       ->capture_default_str();
   sub->add_option("--threads", o->threads, "compute threads of the model host")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   AddDdsOptions(sub, &o->dds);
   SetAction(sub, [o] {
     StopOnSignals();

@@ -13,6 +13,7 @@
 #include "sim_clients/mujoco_arm/expert_episode.h"
 #include "sim_clients/mujoco_arm/suites.h"
 #include "tools/arm_options.h"
+#include "tools/output_paths.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
@@ -41,6 +42,7 @@ cv::Mat ToBgr(const std::vector<uint8_t>& rgb, int size) {
 
 int Run(const SimArmOptions& o) {
   CheckImageSize(o.size, "sim arm");
+  CheckOutputFile("sim arm", "--render", o.render, {".png", ".mp4"});
   const arm::ArmDesign& design = arm::ArmDesignByName(o.task.embodiment);
   if (o.all_suites) {
     std::vector<cv::Mat> views;
@@ -129,7 +131,8 @@ void RegisterSimArm(CLI::App* sim) {
       ->capture_default_str();
   sub->add_option("--size", o->size, "image size in pixels")->capture_default_str();
   sub->add_flag("!--no-shadows", o->shadows, "render without shadows");
-  sub->add_option("--sheet", o->sheet, "with a .png: that many frames of the expert's rollout");
+  sub->add_option("--sheet", o->sheet, "with a .png: that many frames of the expert's rollout")
+      ->check(CLI::Range(1, 1000));
   sub->add_flag("--all-suites", o->all_suites, "the task's start in all four suites, side by side");
   AddFrameMotionOptions(sub, &o->motion);
   sub->add_option("--seed", o->seed, "seed of the camera's and the distractors' paths")

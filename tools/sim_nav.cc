@@ -15,6 +15,7 @@
 #include "sim_clients/planar_nav/walkers.h"
 #include "sim_clients/planar_nav/world.h"
 #include "tools/nav_options.h"
+#include "tools/output_paths.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
@@ -125,13 +126,23 @@ void RegisterSim(CLI::App& app) {
   auto o = std::make_shared<SimNavOptions>();
   sub->add_option("--seed", o->seed, "house seed")->capture_default_str();
   AddEpisodeOptions(sub, &o->episodes, &o->split);
-  sub->add_option("--episode", o->episode, "episode id: replays the expert's actions");
+  auto* episode = sub->add_option("--episode", o->episode,
+                                  "episode id of --episodes: replays the expert's actions");
   sub->add_option("--actions", o->actions, "actions to take: F forward, L left, R right, S stop");
   sub->add_option("--render", o->render, "output .png (last frame) or .mp4 (every step)")
       ->capture_default_str();
-  sub->add_option("--size", o->size, "camera image size in pixels")->capture_default_str();
+  sub->add_option("--size", o->size, "camera image size in pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 512));
   AddWalkersOption(sub, &o->distractors);
-  SetAction(sub, [o] { return RunSimNav(*o); });
+  SetAction(sub, [o, episode] {
+    if (episode->count() > 0 && o->episodes.empty()) {
+      throw core::ConfigError("sim nav", "--episode", std::to_string(o->episode),
+                              "names an episode of --episodes, which is not given");
+    }
+    CheckOutputFile("sim nav", "--render", o->render, {".png", ".mp4"});
+    return RunSimNav(*o);
+  });
   RegisterSimArm(sim);
 }
 

@@ -114,7 +114,8 @@ void RegisterTop(CLI::App& app) {
   auto* sub = app.add_subcommand("top", "A live view of the robots and servers on the domain");
   auto o = std::make_shared<TopOptions>();
   sub->add_option("--duration", o->duration_s, "exit after this many seconds (0: until Ctrl-C)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e9));
   sub->add_flag("--plain", o->plain, "append each refresh instead of redrawing the screen");
   AddDdsOptions(sub, &o->dds);
   SetAction(sub, [o] {

@@ -356,8 +356,11 @@ void AddCommon(CLI::App* sub, TrainActionsOptions* o) {
   AddLoopOptions(sub, &o->loop);
   sub->add_option("--embodiment", o->embodiment, "the robot whose actions are learned")->required();
   sub->add_option("--fraction", o->fraction, "share of its demos to learn from (data efficiency)")
-      ->capture_default_str();
-  sub->add_option("--hidden", o->hidden, "the head's hidden width")->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 1.0));
+  sub->add_option("--hidden", o->hidden, "the head's hidden width")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 65536));
   sub->add_option("--loss", o->loss, "continuous actions' training loss (validation reports L1)")
       ->check(CLI::IsMember({"l1", "l2"}))
       ->capture_default_str();
@@ -387,7 +390,8 @@ void RegisterTrainActions(CLI::App* train) {
                 "fine-tune the policy with the decoder, keeping the latent-token loss");
   sub->add_option("--out", o->loop.out, "with --joint: the new models folder to write");
   sub->add_option("--token-weight", o->token_weight, "with --joint: the token loss's weight")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
   SetAction(sub, [o] { return Run(*o); });
 
   auto b = std::make_shared<TrainActionsOptions>();
@@ -398,8 +402,12 @@ void RegisterTrainActions(CLI::App* train) {
   bc->add_option("--backbone", b->backbone, "the frozen backbone (a LAM's or models' backbone.pt)")
       ->required()
       ->check(CLI::ExistingFile);
-  bc->add_option("--dim", b->dim, "transformer width")->capture_default_str();
-  bc->add_option("--layers", b->layers, "transformer layers")->capture_default_str();
+  bc->add_option("--dim", b->dim, "transformer width")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 65536));
+  bc->add_option("--layers", b->layers, "transformer layers")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   SetAction(bc, [b] { return Run(*b); });
 }
 

@@ -12,7 +12,9 @@ namespace fs = std::filesystem;
 using learning::lam::LrSchedule;
 
 void AddTrainLamOptions(CLI::App* sub, TrainLamOptions* o) {
-  sub->add_option("--stage", o->stage, "1: language-conditioned; 2: task-centric")->required();
+  sub->add_option("--stage", o->stage, "1: language-conditioned; 2: task-centric")
+      ->required()
+      ->check(CLI::IsMember({1, 2}));
   sub->add_option("--variant", o->variant, "univla or genie (one stage, no language)")
       ->capture_default_str();
   sub->add_option("--target", o->target, "features (the paper) or pixels (the ablation)")
@@ -28,10 +30,18 @@ void AddTrainLamOptions(CLI::App* sub, TrainLamOptions* o) {
   sub->add_option("--out", o->out, "output folder")->required();
   sub->add_option("--init", o->init, "stage 2: the stage-1 output folder");
   sub->add_option("--backbone", o->backbone, "patch backbone file (ours or TorchScript)");
-  sub->add_option("--steps", o->steps, "training steps")->capture_default_str();
-  sub->add_option("--batch", o->batch, "frame pairs per step")->capture_default_str();
-  sub->add_option("--lr", o->lr, "AdamW learning rate")->capture_default_str();
-  sub->add_option("--warmup", o->warmup, "linear warm-up steps")->capture_default_str();
+  sub->add_option("--steps", o->steps, "training steps")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000000));
+  sub->add_option("--batch", o->batch, "frame pairs per step")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  sub->add_option("--lr", o->lr, "AdamW learning rate")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-12, 10.0));
+  sub->add_option("--warmup", o->warmup, "linear warm-up steps")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000000));
   sub->add_option("--lr-schedule", o->lr_schedule,
                   "after the warm-up: constant, or cosine down to a tenth of --lr at --steps")
       ->check(CLI::IsMember(std::vector<std::string>(std::begin(LrSchedule::kKindNames),
@@ -39,29 +49,50 @@ void AddTrainLamOptions(CLI::App* sub, TrainLamOptions* o) {
       ->capture_default_str();
   sub->add_option("--seed", o->seed, "torch seed")->capture_default_str();
   sub->add_option("--backbone-steps", o->backbone_steps, "backbone pretraining steps")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000000));
   sub->add_option("--window", o->window_s, "seconds between the frames of a pair")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1e-3, 60.0));
   sub->add_option("--nav-rate", o->nav_rate_hz, "steps per second of the discrete navigation agent")
-      ->capture_default_str();
-  sub->add_option("--stride", o->stride, "frames between consecutive pairs")->capture_default_str();
-  sub->add_option("--model-dim", o->model_dim, "transformer width")->capture_default_str();
-  sub->add_option("--blocks", o->blocks, "encoder and decoder blocks")->capture_default_str();
-  sub->add_option("--heads", o->heads, "attention heads")->capture_default_str();
-  sub->add_option("--queries", o->queries, "action tokens per codebook")->capture_default_str();
-  sub->add_option("--codes", o->codes, "codes per codebook")->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1e-3, 1000.0));
+  sub->add_option("--stride", o->stride, "frames between consecutive pairs")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+  sub->add_option("--model-dim", o->model_dim, "transformer width")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 65536));
+  sub->add_option("--blocks", o->blocks, "encoder and decoder blocks")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  sub->add_option("--heads", o->heads, "attention heads")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  sub->add_option("--queries", o->queries, "action tokens per codebook")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  sub->add_option("--codes", o->codes, "codes per codebook")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 65536));
   sub->add_option("--tc-queries", o->tc_queries,
                   "stage 2: task-centric tokens (default: as many as stage 1's)");
   sub->add_option("--tc-codes", o->tc_codes,
                   "stage 2: task-centric codes (default: as many as stage 1's)");
   sub->add_option("--dead-after", o->dead_after, "idle batches before a code restarts")
-      ->capture_default_str();
-  sub->add_option("--log-every", o->log_every, "steps per CSV row")->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000000));
+  sub->add_option("--log-every", o->log_every, "steps per CSV row")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000000));
   sub->add_option("--checkpoint-every", o->checkpoint_every, "steps per checkpoint")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000000));
   sub->add_flag("--resume", o->resume, "continue from --out's checkpoint");
   sub->add_flag("--force", o->force, "start over in an --out that holds an earlier run");
-  sub->add_option("--threads", o->threads, "BLAS threads")->capture_default_str();
+  sub->add_option("--threads", o->threads, "BLAS threads")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   sub->add_flag("!--no-probe", o->probe, "skip the probe table at the end (lam probe makes one)");
 }
 

@@ -196,13 +196,22 @@ void RegisterTrainPolicy(CLI::App* train) {
       "train the backbone with the policy, from frames (the folder ships the trained one)");
   sub->add_option("--shift", o->shift, "with --train-backbone: random shifts of up to this many px")
       ->capture_default_str();
-  sub->add_option("--dim", o->dim, "transformer width")->capture_default_str();
-  sub->add_option("--layers", o->layers, "transformer layers")->capture_default_str();
-  sub->add_option("--heads", o->heads, "attention heads")->capture_default_str();
-  sub->add_option("--ff-dim", o->ff_dim, "feed-forward width")->capture_default_str();
+  sub->add_option("--dim", o->dim, "transformer width")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 65536));
+  sub->add_option("--layers", o->layers, "transformer layers")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  sub->add_option("--heads", o->heads, "attention heads")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  sub->add_option("--ff-dim", o->ff_dim, "feed-forward width")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1048576));
   sub->add_option("--history-share", o->history_share,
                   "share of training rows that see the previous latent action")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   SetAction(sub, [o] { return Run(*o); });
 }
 

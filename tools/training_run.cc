@@ -102,20 +102,34 @@ namespace anyact::tools {
 void AddLoopOptions(CLI::App* sub, LoopOptions* o) {
   sub->add_option("--data", o->data, "HDF5 datasets with features (and labels where needed)")
       ->required();
-  sub->add_option("--steps", o->steps, "training steps")->capture_default_str();
-  sub->add_option("--batch", o->batch, "steps of demos per batch")->capture_default_str();
+  sub->add_option("--steps", o->steps, "training steps")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000000));
+  sub->add_option("--batch", o->batch, "steps of demos per batch")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   sub->add_option("--lr", o->lr, "AdamW peak learning rate (cosine to a tenth)")
-      ->capture_default_str();
-  sub->add_option("--warmup", o->warmup, "linear warm-up steps")->capture_default_str();
-  sub->add_option("--weight-decay", o->weight_decay, "AdamW weight decay")->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1e-12, 10.0));
+  sub->add_option("--warmup", o->warmup, "linear warm-up steps")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000000));
+  sub->add_option("--weight-decay", o->weight_decay, "AdamW weight decay")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
   sub->add_option("--seed", o->seed, "seed of the weights, the batches and the validation pick")
       ->capture_default_str();
-  sub->add_option("--log-every", o->log_every, "steps per losses.csv row")->capture_default_str();
+  sub->add_option("--log-every", o->log_every, "steps per losses.csv row")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000000));
   sub->add_option("--checkpoint-every", o->checkpoint_every, "steps per checkpoint")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000000));
   sub->add_flag("--resume", o->resume, "continue from the last checkpoint");
   sub->add_flag("--force", o->force, "start over where an earlier run is");
-  sub->add_option("--threads", o->threads, "compute threads")->capture_default_str();
+  sub->add_option("--threads", o->threads, "compute threads")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
 }
 
 void Validate(const std::string& verb, const LoopOptions& o) {

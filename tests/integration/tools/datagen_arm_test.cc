@@ -3,11 +3,15 @@
 // resumes (the first demos are kept bit for bit, only the new ones are generated); varied demos
 // are fixed by their seed.
 
+#include <signal.h>
+#include <unistd.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-
-#include <unistd.h>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -181,6 +185,77 @@ TEST(DatagenArmTest, AResumeWithOtherSettingsIsRefusedAndTheFileIsUnchanged) {
   }
   ASSERT_EQ(run({"--demos", "2", "--size", "16"}).first, 0);
   EXPECT_EQ(learning::DatasetReader::Open(file).size(), 2);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace anyact::tools
+
+namespace anyact::tools {
+namespace {
+
+using namespace std::chrono_literals;
+
+// The pids of running processes whose command line holds every one of `parts`.
+std::vector<pid_t> ProcessesWith(const std::vector<std::string>& parts) {
+  std::vector<pid_t> out;
+  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream f(e.path() / "cmdline");
+    std::string cmd((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    bool all = !cmd.empty();
+    for (const std::string& p : parts) all = all && cmd.find(p) != std::string::npos;
+    if (all) out.push_back(static_cast<pid_t>(std::stoi(name)));
+  }
+  return out;
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream f(path);
+  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+
+// A worker killed mid-run: the parent stops the other, says which worker ended how and that a
+// rerun resumes, and the rerun does resume; one progress bar counts every worker's jobs.
+TEST(DatagenArmTest, AKilledWorkerIsReportedAndTheRerunResumes) {
+  const std::string dir = ::testing::TempDir() + "anyact_datagen_arm_kill";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/k.h5", log = dir + "/run.txt";
+  const std::string cmd = std::string(ANYACT_BIN) +
+                          " datagen arm --embodiment arm7 --suite spatial --task 0 1 2 3 --demos 3"
+                          " --workers 2 --size 32 --out " +
+                          file + " >" + log + " 2>&1";
+  auto run = core::Subprocess::Start({"/bin/sh", "-c", cmd});
+  // Worker 1, once it has finished a job.
+  std::vector<pid_t> worker;
+  const auto end = std::chrono::steady_clock::now() + 120s;
+  while (std::chrono::steady_clock::now() < end && run.Running()) {
+    worker = ProcessesWith({file, "--shard", "1/2"});
+    if (!worker.empty() && Slurp(file + ".log.1").find("job ") != std::string::npos) break;
+    std::this_thread::sleep_for(20ms);
+  }
+  ASSERT_EQ(worker.size(), 1u) << Slurp(log);
+  ASSERT_EQ(::kill(worker[0], SIGKILL), 0);
+  EXPECT_EQ(run.Wait(120s), 1) << Slurp(log);
+  const std::string first = Slurp(log);
+  EXPECT_NE(first.find("worker 1 of 2 was killed by signal 9"), std::string::npos) << first;
+  EXPECT_NE(first.find("rerun the same command to resume"), std::string::npos) << first;
+  EXPECT_TRUE(ProcessesWith({file, "--shard"}).empty()) << "a worker outlived its parent";
+
+  auto again = core::Subprocess::Start({"/bin/sh", "-c", cmd});
+  ASSERT_EQ(again.Wait(300s), 0) << Slurp(log);
+  const std::string second = Slurp(log);
+  int done = -1, total = -1;
+  const size_t at = second.find("resuming, ");
+  ASSERT_NE(at, std::string::npos) << second;
+  ASSERT_EQ(std::sscanf(second.c_str() + at, "resuming, %d of %d jobs", &done, &total), 2);
+  EXPECT_EQ(total, 12);
+  EXPECT_GE(done, 1);
+  // The bar of the rerun ends at every job left, over both workers.
+  const std::string bar = std::to_string(total - done) + "/" + std::to_string(total - done);
+  EXPECT_NE(second.find(bar + "  "), std::string::npos) << "no bar ending at " << bar;
   std::filesystem::remove_all(dir);
 }
 
