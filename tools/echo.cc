@@ -40,9 +40,22 @@ int EchoAs(const EchoOptions& o) {
   auto reader = participant->CreateReader<T>(o.topic, qos, std::move(ro));
   std::fprintf(stderr, "echo: %s (%s) on %s domain %u, qos %s\n", o.topic.c_str(),
                msg::WireTypeName<T>(), o.dds.vendor.c_str(), o.dds.domain, qos.name.c_str());
-  const int64_t end = o.timeout_s > 0 ? core::SteadyNs() + int64_t(o.timeout_s * 1e9) : INT64_MAX;
+  const int64_t start = core::SteadyNs();
+  const int64_t end = o.timeout_s > 0 ? start + int64_t(o.timeout_s * 1e9) : INT64_MAX;
+  bool hinted = false;
   while (!g_stop && (o.count == 0 || seen < o.count) && core::SteadyNs() < end) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    // Discovery takes well under 3 s here; a writer of another QoS never matches and says nothing.
+    if (!hinted && reader->Stats().matched_writers == 0 &&
+        core::SteadyNs() - start > 3'000'000'000) {
+      hinted = true;
+      std::fprintf(
+          stderr,
+          "echo: no writer matched in 3 s. If one is running, its QoS may not match "
+          "%s: try --qos command, status, event, sensor or stream%s\n",
+          qos.name.c_str(),
+          o.qos.empty() && TopicOf<T>::kName != o.topic ? " (this is not a standard topic)" : "");
+    }
   }
   const ReaderStats s = reader->Stats();
   std::fprintf(stderr, "echo: received %llu, rejected %llu, alive writers %d\n",
