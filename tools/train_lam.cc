@@ -27,6 +27,7 @@
 #include "learning/lam/word_tokenizer.h"
 #include "tools/line_plot.h"
 #include "tools/train_lam_options.h"
+#include "tools/train_loop.h"
 #include "tools/training_run.h"
 #include "tools/verbs.h"
 
@@ -255,7 +256,9 @@ int Run(TrainLamOptions o) {
     std::printf("train lam: resuming %s from step %lld of %lld\n", o.out.c_str(),
                 static_cast<long long>(step), static_cast<long long>(o.steps));
     KeepCsvRowsUpTo(out / "losses.csv", step);  // rows after the checkpoint will be redone
-    torch::manual_seed(o.seed + static_cast<uint64_t>(step));  // new batches, still seeded
+    if (!LoadRngState(out / "rng.pt")) {
+      torch::manual_seed(o.seed + static_cast<uint64_t>(step));  // other batches, still seeded
+    }
   }
   core::LogInfo("lam stage {}{}: {} parameters, {} trainable; {} pairs; backbone {} ({} x {})",
                 mo.stage,
@@ -279,6 +282,7 @@ int Run(TrainLamOptions o) {
   auto checkpoint = [&](int64_t s) {
     SaveLam(model, (out / "checkpoint.pt").string());
     torch::save(opt, (out / "optimizer.pt").string());
+    SaveRngState(out / "rng.pt");
     WriteStep(out / "step.txt", s);
     PlotLosses(out);
   };

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <mutex>
 #include <optional>
 
 #include "core/progress.h"
@@ -33,6 +34,26 @@ void AddMetrics(const std::vector<std::string>& columns, const std::vector<doubl
     record->metrics.emplace_back(columns[i], values[i]);
 }
 
+void SaveRngState(const fs::path& file) {
+  auto gen = at::detail::getDefaultCPUGenerator();
+  torch::Tensor state;
+  {
+    std::lock_guard<std::mutex> lock(gen.mutex());
+    state = gen.get_state();
+  }
+  torch::save(state, file.string());
+}
+
+bool LoadRngState(const fs::path& file) {
+  if (!fs::exists(file)) return false;
+  torch::Tensor state;
+  torch::load(state, file.string());
+  auto gen = at::detail::getDefaultCPUGenerator();
+  std::lock_guard<std::mutex> lock(gen.mutex());
+  gen.set_state(state);
+  return true;
+}
+
 TrainLoop::TrainLoop(std::string name, fs::path dir, const LoopOptions& options,
                      std::vector<torch::Tensor> parameters, bool resuming)
     : name_(std::move(name)),
@@ -47,12 +68,15 @@ TrainLoop::TrainLoop(std::string name, fs::path dir, const LoopOptions& options,
   std::printf("%s: resuming %s from step %lld of %lld\n", name_.c_str(), dir_.c_str(),
               static_cast<long long>(step_), static_cast<long long>(o_.steps));
   KeepCsvRowsUpTo(dir_ / "losses.csv", step_);  // rows after the checkpoint will be redone
-  torch::manual_seed(o_.seed + static_cast<uint64_t>(step_));  // new batches, still seeded
+  if (!LoadRngState(dir_ / "rng.pt")) {
+    torch::manual_seed(o_.seed + static_cast<uint64_t>(step_));  // other batches, still seeded
+  }
 }
 
 void TrainLoop::Checkpoint(const LoopHooks& hooks) {
   hooks.save(dir_ / "checkpoint.pt");
   torch::save(opt_, (dir_ / "optimizer.pt").string());
+  SaveRngState(dir_ / "rng.pt");
   WriteStep(dir_ / "step.txt", step_);
   std::vector<std::string> names = {"step"};
   names.insert(names.end(), hooks.train_columns.begin(), hooks.train_columns.end());

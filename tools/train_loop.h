@@ -32,6 +32,10 @@ learning::policy::StepData LoadSteps(const std::vector<std::string>& files,
                                      const learning::lam::WordTokenizer& words);
 // The first `max` of `steps` (validation passes look at a fixed, bounded set).
 std::vector<int64_t> FirstSteps(const std::vector<int64_t>& steps, size_t max = 4096);
+// torch's CPU generator state beside a checkpoint, so a resumed run draws the batches the
+// uninterrupted run would have drawn. Load returns false when there is none (older checkpoints).
+void SaveRngState(const std::filesystem::path& file);
+bool LoadRngState(const std::filesystem::path& file);
 // Adds the validation columns' last values to a record's metrics.
 void AddMetrics(const std::vector<std::string>& columns, const std::vector<double>& values,
                 ModelRecord* record);

@@ -17,6 +17,7 @@
 
 #include "core/subprocess.h"
 #include "learning/datasets/hdf5_dataset.h"
+#include "tests/support/demo_mark.h"
 
 namespace anyact::tools {
 namespace {
@@ -35,10 +36,14 @@ TEST(DatagenArmTest, WritesFilteredDemosAcrossWorkersAndResumes) {
          "--demos", demos, "--workers", "2", "--size", "32", "--out", file},
         dir + "/datagen.txt");
     ASSERT_EQ(datagen.Wait(300s), 0);
-    const learning::DatasetReader reader = learning::DatasetReader::Open(file);
     if (first_actions.empty()) {
-      ASSERT_EQ(reader.size(), 2);
-      first_actions = reader.Read(1).actions;
+      {
+        const learning::DatasetReader reader = learning::DatasetReader::Open(file);
+        ASSERT_EQ(reader.size(), 2);
+        first_actions = reader.Read(1).actions;
+      }
+      testing::MarkDemo(file, 0, "kept 0");
+      testing::MarkDemo(file, 1, "kept 1");
     }
   }
   const learning::DatasetReader reader = learning::DatasetReader::Open(file);
@@ -58,6 +63,15 @@ TEST(DatagenArmTest, WritesFilteredDemosAcrossWorkersAndResumes) {
     EXPECT_GT(std::stoi(d.attributes.at("perturbed_steps")), 0);  // recovery is on by default
   }
   EXPECT_EQ(reader.Read(1).actions, first_actions);
+  // The first two demos were kept from the first run, not made again; the third is new.
+  auto mark = [&](int i) {
+    const auto a = reader.Read(i).attributes;
+    const auto it = a.find(testing::kDemoMark);
+    return it == a.end() ? std::string() : it->second;
+  };
+  EXPECT_EQ(mark(0), "kept 0");
+  EXPECT_EQ(mark(1), "kept 1");
+  EXPECT_EQ(mark(2), "");
   std::ifstream log(dir + "/datagen.txt");
   const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("resuming, 2 of 3 jobs were already done"), std::string::npos) << text;

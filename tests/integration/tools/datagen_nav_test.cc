@@ -9,6 +9,7 @@
 #include "core/subprocess.h"
 #include "learning/datasets/hdf5_dataset.h"
 #include "sim_clients/planar_nav/episode_io.h"
+#include "tests/support/demo_mark.h"
 
 namespace anyact::tools {
 namespace {
@@ -29,12 +30,21 @@ TEST(DatagenNavTest, WritesExpertRolloutsAsDemosAndResumes) {
          "--limit", limit, "--size", "32", "--out", file},
         dir + ".datagen.txt");
     ASSERT_EQ(datagen.Wait(120s), 0);
+    if (std::string(limit) == "2") {
+      testing::MarkDemo(file, 0, "kept 0");
+      testing::MarkDemo(file, 1, "kept 1");
+    }
   }
   const sim::nav::Split split = sim::nav::ReadSplit(dir + "/r2r", "val_unseen");
   const learning::DatasetReader reader = learning::DatasetReader::Open(file);
   ASSERT_EQ(reader.size(), 4);
   for (int i = 0; i < 4; ++i) {
     const learning::Demo d = reader.Read(i);
+    // A resume keeps the first run's demos (their marks survive) and appends the rest.
+    const auto mark = d.attributes.find(testing::kDemoMark);
+    EXPECT_EQ(mark == d.attributes.end() ? "" : mark->second,
+              i < 2 ? "kept " + std::to_string(i) : "")
+        << "demo " << i;
     const sim::nav::Episode& e = split.episodes[i];
     const sim::nav::GroundTruth& gt = split.ground_truth.at(e.episode_id);
     EXPECT_EQ(d.instruction, e.instruction);

@@ -104,6 +104,19 @@ TEST_F(LamToolsTest, TrainsBothStagesLabelsTheDatasetsAndInspects) {
   std::vector<int> steps;
   while (std::getline(csv, line)) steps.push_back(std::stoi(line));
   EXPECT_EQ(steps, (std::vector<int>{2, 4, 6, 8, 10}));
+  // Weights, optimizer state and batches were restored: the resumed rows are the rows of one
+  // straight 10-step run (a restart from the weights alone, fresh AdamW moments, drifts off).
+  auto straight = Train("1", "s1_straight");
+  straight[std::find(straight.begin(), straight.end(), "--steps") - straight.begin() + 1] = "10";
+  ASSERT_EQ(Run(straight), 0) << Slurp(last_log_);
+  auto without_rate = [](const std::string& text) {  // steps_per_s, the last column, is timing
+    std::string out;
+    std::istringstream in(text);
+    for (std::string row; std::getline(in, row);) out += row.substr(0, row.rfind(',')) + "\n";
+    return out;
+  };
+  EXPECT_EQ(without_rate(Slurp(dir_ + "/s1/losses.csv")),
+            without_rate(Slurp(dir_ + "/s1_straight/losses.csv")));
 
   ASSERT_EQ(Run(Train("2", "s2", {"--init", dir_ + "/s1"})), 0) << Slurp(last_log_);
   EXPECT_NE(Slurp(last_log_).find("| TC (stage 2) | arm7 | R^2 |"), std::string::npos);
