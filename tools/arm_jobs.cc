@@ -30,7 +30,8 @@ void AddArmJobOptions(CLI::App* sub, ArmJobOptions* o) {
                     "demos per task, from initial states disjoint from the evaluation's")
         ->capture_default_str();
   } else {
-    sub->add_option("--inits", o->inits, "evaluation initial states 0..N-1 of each task")
+    // --trials, as eval offline, eval live and client name the evaluation states per task.
+    sub->add_option("--trials,--inits", o->inits, "evaluation initial states 0..N-1 of each task")
         ->capture_default_str();
   }
   sub->add_option("--workers", o->workers, "worker processes")
@@ -82,7 +83,8 @@ std::vector<ArmJob> ListArmJobs(const ArmJobOptions& o) {
   if (suites == std::vector<std::string>{"all"}) suites = arm::SuiteNames();
   const int most = o.demos ? arm::kDemoStatesPerTask : arm::kInitialStatesPerTask;
   if (o.inits < 1 || o.inits > most) {
-    throw core::ConfigError("arm jobs", o.demos ? "--demos" : "--inits", std::to_string(o.inits),
+    throw core::ConfigError("arm jobs", o.demos ? "--demos" : "--trials/--inits",
+                            std::to_string(o.inits),
                             o.demos ? "must be in 1.." + std::to_string(most)
                                     : "must be in 1..50 (the fixed evaluation states of a task)");
   }

@@ -243,7 +243,8 @@ void RegisterDatagenArm(CLI::App* datagen) {
   AddArmJobOptions(sub, &o->jobs);
   sub->add_option("--out", o->out, "output HDF5 file (resumed if it exists)")->required();
   sub->add_option("--size", o->size, "camera image size in pixels")->capture_default_str();
-  sub->add_flag("--shadows", o->shadows, "render with shadows (about 2.5x the cost)");
+  sub->add_flag("--shadows,!--no-shadows", o->shadows,
+                "render with shadows (about 2.5x the cost) or not (default)");
   AddFrameMotionOptions(sub, &o->motion);
   SetAction(sub, [o] { return Run(*o); });
 }

@@ -130,7 +130,7 @@ void RegisterSimArm(CLI::App* sim) {
   sub->add_option("--render", o->render, "output .png (initial state) or .mp4 (expert rollout)")
       ->capture_default_str();
   sub->add_option("--size", o->size, "image size in pixels")->capture_default_str();
-  sub->add_flag("!--no-shadows", o->shadows, "render without shadows");
+  sub->add_flag("--shadows,!--no-shadows", o->shadows, "render with shadows (default) or not");
   sub->add_option("--sheet", o->sheet, "with a .png: that many frames of the expert's rollout")
       ->check(CLI::Range(1, 1000));
   sub->add_flag("--all-suites", o->all_suites, "the task's start in all four suites, side by side");
