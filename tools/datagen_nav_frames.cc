@@ -116,7 +116,8 @@ void RegisterDatagenNav(CLI::App* datagen) {
   auto o = std::make_shared<DatagenNavOptions>();
   AddEpisodeOptions(sub, &o->episodes, &o->split);
   sub->add_option("--out", o->out, "output HDF5 file (appended to if it exists)")->required();
-  sub->add_option("--limit", o->limit, "only the first N episodes (0: all)")
+  // --demos, the count every datagen verb takes; --limit is its older name.
+  sub->add_option("--demos,--limit", o->limit, "demos of the split's first N episodes (0: all)")
       ->check(CLI::Range(0, 100000000));
   sub->add_option("--size", o->size, "camera image size in pixels")->capture_default_str();
   AddWalkersOption(sub, &o->distractors);

@@ -102,7 +102,8 @@ void RegisterEval(CLI::App& app) {
   auto o = std::make_shared<EvalNavOptions>();
   AddEpisodeOptions(sub, &o->episodes, &o->split);
   sub->add_option("--agents", o->agents, "expert, random, forward")->capture_default_str();
-  sub->add_option("--limit", o->limit, "only the first N episodes (0: all)")
+  // --trials, the count every eval verb takes; --limit is its older name.
+  sub->add_option("--trials,--limit", o->limit, "only the first N episodes (0: all)")
       ->check(CLI::Range(0, 100000000));
   sub->add_option("--seed", o->seed, "seed of the random agent")->capture_default_str();
   sub->add_option("--trajectories", o->trajectories,

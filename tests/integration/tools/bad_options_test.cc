@@ -50,7 +50,8 @@ std::vector<BadOption> Table() {
       {"--task", {"sim", "arm", "--task", "42", "--render", Out("arm.png")}},
       {"--size", {"sim", "arm", "--size", "0", "--render", Out("arm.png")}},
       {"--render", {"sim", "arm", "--render", Out("arm.bmp")}},
-      {"--limit", {"datagen", "nav", "--limit", "-4", "--out", Out("nav.h5")}},
+      {"--demos", {"datagen", "nav", "--demos", "-4", "--out", Out("nav.h5")}},
+      {"--demos", {"datagen", "nav", "--limit", "-4", "--out", Out("nav.h5")}},  // older name
       {"--size", {"datagen", "nav", "--size", "0", "--out", Out("nav.h5")}},
       {"--scale", {"datagen", "nav-episodes", "--scale", "0", "--out", Out("r2r")}},
       {"--out", {"datagen", "nav-episodes", "--out", "/proc/anyact/r2r"}},
@@ -60,7 +61,7 @@ std::vector<BadOption> Table() {
       {"--out", {"datagen", "arm", "--demos", "1", "--task", "0", "--out", "/proc/anyact/a.h5"}},
       {"--demos",
        {"datagen", "robot", "--embodiment", "diff_drive", "--demos", "0", "--out", Out("dd.h5")}},
-      {"--limit", {"eval", "nav", "--limit", "-4"}},
+      {"--trials", {"eval", "nav", "--trials", "-4"}},
       {"--inits", {"eval", "arm-expert", "--inits", "0"}},
       {"--workers", {"eval", "arm-expert", "--workers", "0"}},
       {"--trials",
