@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <thread>
 
 #include "core/error.h"
@@ -141,7 +142,7 @@ int RunShards(int workers, const std::string& out_prefix, const std::string& lab
     a.push_back(std::to_string(k) + "/" + std::to_string(workers));
     children.push_back(core::Subprocess::Start(a, out_prefix + "." + std::to_string(k)));
   }
-  core::Progress bar(label, jobs);
+  auto bar = std::make_unique<core::Progress>(label, jobs);
   int failed = -1, code = 0;
   for (bool running = true; running;) {
     running = false;
@@ -156,14 +157,16 @@ int RunShards(int workers, const std::string& out_prefix, const std::string& lab
       }
       done += CountJobLines(out_prefix + "." + std::to_string(k));
     }
-    bar.Update(done);
+    bar->Update(done);
     if (running) std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
+  bar.reset();  // ends the bar's line before anything else is said
   if (failed >= 0) {
-    const std::string how = code > 128 ? "was killed by signal " + std::to_string(code - 128)
-                                       : "ended with exit code " + std::to_string(code);
-    std::fprintf(stderr, "%s: worker %d of %d %s (its error is above); the others were stopped\n",
-                 label.c_str(), failed, workers, how.c_str());
+    const std::string how =
+        code > 128 ? "was killed by signal " + std::to_string(code - 128)
+                   : "ended with exit code " + std::to_string(code) + " (its error is above)";
+    std::fprintf(stderr, "%s: worker %d of %d %s; the others were stopped\n", label.c_str(), failed,
+                 workers, how.c_str());
   }
   return code;
 }

@@ -3,15 +3,18 @@
 // table. Workers share the jobs; each job is a fresh episode, so the split changes nothing.
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
 
+#include "core/error.h"
 #include "sim_clients/mujoco_arm/expert_episode.h"
 #include "sim_clients/mujoco_arm/suites.h"
 #include "tools/arm_jobs.h"
+#include "tools/output_paths.h"
 #include "tools/verbs.h"
 
 namespace anyact::tools {
@@ -48,9 +51,15 @@ int Run(const EvalArmOptions& o) {
     RunJobs(ShardJobs(all, o.jobs.shard), o.jobs);
     return 0;
   }
-  const std::string prefix =
-      (std::filesystem::temp_directory_path() / ("anyact-eval-arm-" + std::to_string(getpid())))
-          .string();
+  std::error_code ec;
+  const std::filesystem::path tmp = std::filesystem::temp_directory_path(ec);
+  if (ec) {
+    const char* env = std::getenv("TMPDIR");
+    throw core::ConfigError("eval arm-expert", "TMPDIR", env ? env : "",
+                            "the workers' results go there: " + ec.message());
+  }
+  CheckOutputFolder("eval arm-expert", "TMPDIR", tmp.string());
+  const std::string prefix = (tmp / ("anyact-eval-arm-" + std::to_string(getpid()))).string();
   if (const int code =
           RunShards(o.jobs.workers, prefix, "eval arm-expert", static_cast<int64_t>(all.size()));
       code != 0) {

@@ -255,6 +255,8 @@ TEST(DatagenArmTest, AKilledWorkerIsReportedAndTheRerunResumes) {
   EXPECT_EQ(run.Wait(120s), 1) << Slurp(log);
   const std::string first = Slurp(log);
   EXPECT_NE(first.find("worker 1 of 2 was killed by signal 9"), std::string::npos) << first;
+  // On a line of its own, not after the progress bar's last redraw.
+  EXPECT_NE(first.find("\ndatagen arm: worker 1 of 2"), std::string::npos) << first;
   EXPECT_NE(first.find("rerun the same command to resume"), std::string::npos) << first;
   EXPECT_TRUE(ProcessesWith({file, "--shard"}).empty()) << "a worker outlived its parent";
 
