@@ -153,7 +153,7 @@ int RunShards(int workers, const std::string& out_prefix, const std::string& lab
       } else if (const int c = children[k].Wait(std::chrono::seconds(0)); c != 0 && failed < 0) {
         failed = k;
         code = c;
-        for (auto& other : children) other.Signal(SIGTERM);  // the rest would only add to fix
+        for (auto& other : children) other.Signal(SIGTERM);  // the run has failed: stop the rest
       }
       done += CountJobLines(out_prefix + "." + std::to_string(k));
     }
