@@ -66,8 +66,14 @@ struct Result {
   Config config;
   std::map<std::string, std::vector<double>> stages;  // microseconds per accepted reply
   std::vector<double> e2e;  // ms: observation to chunk ready (encode + round trip + decode)
-  double first_at = INFINITY, last_at = -INFINITY;  // replies taken, steady clock seconds
-  double Rate() const { return e2e.size() > 1 ? (e2e.size() - 1) / (last_at - first_at) : 0; }
+  // Each robot's accepted replies per second over its own first to last reply, so a robot whose
+  // episode ends early (a navigation STOP) does not dilute the others'.
+  std::vector<double> robot_rates;
+  double Rate() const {
+    double sum = 0;
+    for (double r : robot_rates) sum += r;
+    return sum;
+  }
   int steps = 0, held = 0;
   int failed_clients = 0;
 };
@@ -165,7 +171,10 @@ Result RunConfig(const E2eOptions& o, const Config& c, uint32_t domain) {
     AddEpisodeRows(logs[i], &r);
     if (!fs::exists(timings[i])) continue;
     const auto at = ReadCsvColumns(timings[i], {"at"})[0];
-    for (double t : at) r.first_at = std::min(r.first_at, t), r.last_at = std::max(r.last_at, t);
+    if (at.size() > 1) {
+      const auto [first, last] = std::minmax_element(at.begin(), at.end());
+      if (*last > *first) r.robot_rates.push_back((at.size() - 1) / (*last - *first));
+    }
     const auto cols = ReadCsvColumns(timings[i], kStages);
     for (size_t k = 0; k < kStages.size(); ++k)
       r.stages[kStages[k]].insert(r.stages[kStages[k]].end(), cols[k].begin(), cols[k].end());
@@ -260,7 +269,8 @@ void Report(const E2eOptions& o, const std::vector<Result>& results, const Bare&
         ms("encode", 50), ms("transport", 50), ms("queue", 50), ms("model", 50), ms("decode", 50),
         r.failed_clients ? fmt::format(" {} clients failed", r.failed_clients) : ""));
   }
-  out("\nreplies/s: accepted replies of all robots between the first and the last; ms unless "
+  out("\nreplies/s: the sum of every robot's accepted replies per second, each over its own "
+      "first to last reply; ms unless "
       "named; held: the share of executed steps that were the safe hold (no action in "
       "time); parts: model host forward at batch 1 + decoder + transport round trip, above.");
   std::ofstream(o.out + "/table.md") << md;
