@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/stats.h"
 #include "core/subprocess.h"
+#include "tools/transport_round_trips.h"
 #include "tools/verbs.h"
 #include "transport/transport.h"
 
@@ -31,17 +32,10 @@ struct LivelinessOptions {
   std::string vendor;
 };
 
-transport::ParticipantConfig Config(Vendor v, uint32_t domain) {
-  transport::ParticipantConfig c;
-  c.vendor = v;
-  c.domain_id = domain;
-  c.name = "anyact-bench-liveliness";
-  return c;
-}
-
 // The writer side: one sample once a reader matched, then alive until killed.
 int RunWriter(const LivelinessOptions& o) {
-  auto p = transport::Participant::Create(Config(transport::ParseVendor(o.vendor), o.domain));
+  auto p =
+      transport::Participant::Create(BenchParticipant(transport::ParseVendor(o.vendor), o.domain));
   auto writer = p->CreateWriter<msg::Ping>(kTopic, transport::StreamQos());
   if (writer->WaitForReaders(1, 60s)) (void)writer->Write(msg::Ping{});
   for (;;) std::this_thread::sleep_for(1h);
@@ -65,7 +59,7 @@ struct Row {
 
 Row MeasurePair(Vendor writer, Vendor reader, uint32_t domain, const LivelinessOptions& o) {
   Row row{fmt::format("{} -> {}", transport::VendorName(writer), transport::VendorName(reader))};
-  auto p = transport::Participant::Create(Config(reader, domain));
+  auto p = transport::Participant::Create(BenchParticipant(reader, domain));
   auto r = p->CreateReader<msg::Ping>(kTopic, transport::StreamQos());
   for (int k = 0; k < o.kills; ++k) {
     auto child = core::Subprocess::Start(
@@ -90,10 +84,6 @@ Row MeasurePair(Vendor writer, Vendor reader, uint32_t domain, const LivelinessO
 
 int RunLiveliness(const LivelinessOptions& o) {
   if (o.role == "writer") return RunWriter(o);
-  if (o.kills < 1 || o.kills > 1000) {
-    throw core::ConfigError("bench liveliness", "--kills", std::to_string(o.kills),
-                            "must be in 1..1000");
-  }
   if (o.domain + kPairs - 1 > transport::kMaxDomainId) {
     throw core::ConfigError("bench liveliness", "--domain", std::to_string(o.domain),
                             fmt::format("uses {} domains from it, so it must be at most {}", kPairs,

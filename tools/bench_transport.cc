@@ -43,20 +43,10 @@ transport::Qos BenchQos() {
   return q;
 }
 
-transport::ParticipantConfig Config(Vendor v, uint32_t domain,
-                                    transport::Discovery d = transport::Discovery::kLoopback) {
-  transport::ParticipantConfig c;
-  c.vendor = v;
-  c.domain_id = domain;
-  c.discovery = d;
-  c.name = "anyact-bench";
-  return c;
-}
-
 // The pong side of the anyact ping-pong: replies from the listener thread, as a server would.
 int RunPong(const BenchOptions& o) {
-  auto p = transport::Participant::Create(
-      Config(transport::ParseVendor(o.vendor), o.domain, transport::ParseDiscovery(o.discovery)));
+  auto p = transport::Participant::Create(BenchParticipant(
+      transport::ParseVendor(o.vendor), o.domain, transport::ParseDiscovery(o.discovery)));
   auto writer = p->CreateWriter<msg::Ping>(transport::kPongTopic, BenchQos());
   transport::ReaderOptions<msg::Ping> ro;
   ro.on_data = [&](const msg::Ping& m) { (void)writer->Write(m); };
@@ -148,7 +138,7 @@ std::vector<double> AnyactRoundTrips(Vendor ping, Vendor pong, uint32_t domain, 
       core::Subprocess::Start({core::SelfExecutable(), "bench", "transport", "--role", "pong",
                                "--vendor", std::string(transport::VendorName(pong)), "--domain",
                                std::to_string(domain), "--discovery", discovery_name});
-  auto p = transport::Participant::Create(Config(ping, domain, discovery));
+  auto p = transport::Participant::Create(BenchParticipant(ping, domain, discovery));
   std::mutex mu;
   std::condition_variable cv;
   uint64_t last = UINT64_MAX;

@@ -17,6 +17,7 @@
 
 #include "core/subprocess.h"
 #include "learning/datasets/hdf5_dataset.h"
+#include "tests/support/anyact_runs.h"
 #include "tests/support/demo_mark.h"
 
 namespace anyact::tools {
@@ -202,32 +203,18 @@ TEST(DatagenArmTest, AResumeWithOtherSettingsIsRefusedAndTheFileIsUnchanged) {
   std::filesystem::remove_all(dir);
 }
 
-}  // namespace
-}  // namespace anyact::tools
-
-namespace anyact::tools {
-namespace {
-
-using namespace std::chrono_literals;
-
 // The pids of running processes whose command line holds every one of `parts`.
 std::vector<pid_t> ProcessesWith(const std::vector<std::string>& parts) {
   std::vector<pid_t> out;
   for (const auto& e : std::filesystem::directory_iterator("/proc")) {
     const std::string name = e.path().filename();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream f(e.path() / "cmdline");
-    std::string cmd((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const std::string cmd = testing::ReadFile((e.path() / "cmdline").string());
     bool all = !cmd.empty();
     for (const std::string& p : parts) all = all && cmd.find(p) != std::string::npos;
     if (all) out.push_back(static_cast<pid_t>(std::stoi(name)));
   }
   return out;
-}
-
-std::string Slurp(const std::string& path) {
-  std::ifstream f(path);
-  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
 }
 
 // A worker killed mid-run: the parent stops the other, says which worker ended how and that a
@@ -247,13 +234,14 @@ TEST(DatagenArmTest, AKilledWorkerIsReportedAndTheRerunResumes) {
   const auto end = std::chrono::steady_clock::now() + 120s;
   while (std::chrono::steady_clock::now() < end && run.Running()) {
     worker = ProcessesWith({file, "--shard", "1/2"});
-    if (!worker.empty() && Slurp(file + ".log.1").find("job ") != std::string::npos) break;
+    if (!worker.empty() && testing::ReadFile(file + ".log.1").find("job ") != std::string::npos)
+      break;
     std::this_thread::sleep_for(20ms);
   }
-  ASSERT_EQ(worker.size(), 1u) << Slurp(log);
+  ASSERT_EQ(worker.size(), 1u) << testing::ReadFile(log);
   ASSERT_EQ(::kill(worker[0], SIGKILL), 0);
-  EXPECT_EQ(run.Wait(120s), 1) << Slurp(log);
-  const std::string first = Slurp(log);
+  EXPECT_EQ(run.Wait(120s), 1) << testing::ReadFile(log);
+  const std::string first = testing::ReadFile(log);
   EXPECT_NE(first.find("worker 1 of 2 was killed by signal 9"), std::string::npos) << first;
   // On a line of its own, not after the progress bar's last redraw.
   EXPECT_NE(first.find("\ndatagen arm: worker 1 of 2"), std::string::npos) << first;
@@ -261,8 +249,8 @@ TEST(DatagenArmTest, AKilledWorkerIsReportedAndTheRerunResumes) {
   EXPECT_TRUE(ProcessesWith({file, "--shard"}).empty()) << "a worker outlived its parent";
 
   auto again = core::Subprocess::Start({"/bin/sh", "-c", cmd});
-  ASSERT_EQ(again.Wait(300s), 0) << Slurp(log);
-  const std::string second = Slurp(log);
+  ASSERT_EQ(again.Wait(300s), 0) << testing::ReadFile(log);
+  const std::string second = testing::ReadFile(log);
   int done = -1, total = -1;
   const size_t at = second.find("resuming, ");
   ASSERT_NE(at, std::string::npos) << second;

@@ -8,6 +8,7 @@
 
 #include "core/subprocess.h"
 #include "tests/integration/transport/samples.h"
+#include "tests/support/anyact_runs.h"
 #include "transport/transport.h"
 
 namespace anyact::tools {
@@ -44,15 +45,10 @@ TEST_P(EchoTest, PrintsSamplesOfAStandardTopicAndExits) {
 }
 
 TEST_P(EchoTest, UnknownTopicWithoutTypeIsAClearError) {
-  const std::string log = ::testing::TempDir() + "echo_unknown_" +
-                          std::string(transport::VendorName(GetParam())) + ".txt";
-  auto echo = core::Subprocess::Start({"/bin/sh", "-c",
-                                       std::string(ANYACT_BIN) + " echo no/such/topic --dds " +
-                                           std::string(transport::VendorName(GetParam())) + " >" +
-                                           log + " 2>&1"});
-  EXPECT_EQ(echo.Wait(30s), 2);  // bad configuration
-  std::ifstream f(log);
-  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const std::string vendor(transport::VendorName(GetParam()));
+  const std::string log = ::testing::TempDir() + "echo_unknown_" + vendor + ".txt";
+  EXPECT_EQ(anyact::testing::RunAnyact({"echo", "no/such/topic", "--dds", vendor}, log), 2);
+  const std::string text = anyact::testing::ReadFile(log);
   EXPECT_NE(text.find("topic=no/such/topic"), std::string::npos) << text;
   EXPECT_NE(text.find("give --type"), std::string::npos) << text;
 }

@@ -146,8 +146,7 @@ TEST(LaunchFileTest, BadKeyIsAConfigErrorNamingIt) {
   auto launch = core::Subprocess::Start(
       {"/bin/sh", "-c", std::string(ANYACT_BIN) + " launch " + file + " >" + file + ".out 2>&1"});
   EXPECT_EQ(launch.Wait(30s), 2);
-  std::ifstream f(file + ".out");
-  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const std::string text = ReadFile(file + ".out");
   EXPECT_NE(text.find("processes[0].vendor"), std::string::npos) << text;
   EXPECT_NE(text.find("unknown key"), std::string::npos) << text;
 }
