@@ -160,6 +160,14 @@ anyact_test(tools_eval_live_test
 target_compile_definitions(tools_eval_live_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
 add_dependencies(tools_eval_live_test anyact)
 
+# A robot started before its server waits for it.
+anyact_test(tools_server_wait_test
+  SOURCES integration/tools/server_wait_test.cc
+  LIBS anyact_test_samples
+  LABELS integration TIMEOUT 300)
+target_compile_definitions(tools_server_wait_test PRIVATE ANYACT_BIN="$<TARGET_FILE:anyact>")
+add_dependencies(tools_server_wait_test anyact)
+
 # `anyact client --record` against a real server: read back, replayed to the live final state.
 anyact_test(tools_record_test
   SOURCES integration/tools/record_test.cc

@@ -39,6 +39,7 @@ struct ClientOptions {
   std::string models = "models/default";
   std::string clock = "sim";
   int deadline_ms = 500;
+  double server_wait_s = -1;  // --server-wait: -1 waits until a server appears
   int instance = 0;
   std::string video;
   std::string record;   // --record FILE.h5
@@ -167,6 +168,7 @@ int RunClient(const ClientOptions& o) {
   rop.ensemble_decay = o.ensemble_decay;
   rop.watchdog.deadline_ns = int64_t(o.deadline_ms) * 1'000'000;
   rop.watchdog.resend_ns = 2 * rop.watchdog.deadline_ns;
+  rop.server_wait_ns = o.server_wait_s < 0 ? -1 : int64_t(o.server_wait_s * 1e9);
   rop.history_k = spec.FrameInterval(learning::policy::ReadManifest(o.models).history_window_s);
   sdk::Runner runner(participant.get(), spec, env.get(), decoder.get(), rop);
   core::LogInfo("{}: {} episodes of {} through the policy server ({} clock)", spec.name,
@@ -221,6 +223,11 @@ void RegisterClient(CLI::App& app) {
   sub->add_option("--deadline-ms", o->deadline_ms, "hold when a reply is later than this")
       ->capture_default_str()
       ->check(CLI::Range(1, 600000));
+  sub->add_option("--server-wait", o->server_wait_s,
+                  "seconds to wait for a policy server before each episode; past it the episode "
+                  "starts and holds until one answers (-1: wait until one appears)")
+      ->capture_default_str()
+      ->check(CLI::Range(-1.0, 86400.0));
   sub->add_option("--instance", o->instance,
                   "a second (third, ...) robot of this embodiment: its own id on the wire")
       ->capture_default_str()

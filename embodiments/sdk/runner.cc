@@ -88,6 +88,7 @@ struct Runner::State {
   double sent_encode_us = 0;        // the outstanding request's encode time
   std::vector<float> sent_proprio;  // the outstanding request's proprioception, for its decoder
   bool holding_logged = false;
+  uint32_t domain = 0;     // for the waiting message
   int write_failures = 0;  // consecutive failed writes of the outstanding request
   std::string send_error;  // set when the request cannot be sent: the episode ends as an error
   State(const EmbodimentSpec& s, sim::Environment* e, Decoder* d, const RunnerOptions& o)
@@ -178,6 +179,40 @@ struct Runner::State {
     return chunk;
   }
 
+  bool ServerMatched() const {
+    return requests->MatchedReaders() > 0 && replies->Stats().matched_writers > 0;
+  }
+
+  // Waits for a server that reads this robot's requests and writes its replies; false if none
+  // came within options.server_wait_ns (the episode then starts, holding until one answers).
+  bool WaitForServer(const std::atomic<bool>& stop) {
+    if (ServerMatched()) return true;
+    const int64_t start = core::SteadyNs();
+    int64_t next_log = start + 2'000'000'000;  // discovery alone takes up to about a second
+    bool logged = false;
+    while (!stop.load()) {
+      if (ServerMatched()) {
+        if (logged) core::LogInfo("{}: a policy server is here", spec.name);
+        return true;
+      }
+      const int64_t now = core::SteadyNs();
+      if (options.server_wait_ns >= 0 && now - start >= options.server_wait_ns) {
+        if (options.server_wait_ns > 0)
+          core::LogWarn("{}: no policy server after {:.0f} s: starting, holding until one answers",
+                        spec.name, options.server_wait_ns / 1e9);
+        return false;
+      }
+      if (now >= next_log) {
+        core::LogInfo("{}: waiting for a policy server on domain {} (start `anyact serve`)",
+                      spec.name, domain);
+        logged = true;
+        next_log = now + 10'000'000'000;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return false;
+  }
+
   void Hold(int64_t now) {
     if (watchdog.Poll(now) == WatchdogState::kHolding && !holding_logged) {
       core::LogWarn("{}: no reply within {} ms: holding until a server answers", spec.name,
@@ -221,6 +256,7 @@ Runner::Runner(transport::Participant* participant, const EmbodimentSpec& spec,
                sim::Environment* env, Decoder* decoder, const RunnerOptions& options)
     : state_(std::make_unique<State>(spec, env, decoder, options)) {
   State& s = *state_;
+  s.domain = participant->config().domain_id;
   s.requests = participant->CreateWriter<msg::Observation>(transport::kObservationTopic,
                                                            transport::CommandQos());
   s.replies = participant->CreateReader<msg::LatentAction>(transport::kLatentActionTopic,
@@ -255,6 +291,8 @@ std::vector<EpisodeReport> Runner::Run(const std::vector<sim::EpisodeSpec>& epis
   std::vector<EpisodeReport> done;
   const int64_t period_ns = static_cast<int64_t>(1e9 / s.spec.control_rate_hz);
   for (const sim::EpisodeSpec& spec : episodes) {
+    if (stop.load()) break;
+    s.WaitForServer(stop);
     if (stop.load()) break;
     EpisodeReport r;
     r.spec = spec;

@@ -48,6 +48,9 @@ struct RunnerOptions {
   std::string suite;            // reported in EpisodeEvents (suite or navigation split)
   uint64_t episode_base = 0;    // episode ids are episode_base + index (0: from the clock)
   int history_k = 1;            // a request's history: the tokens of k steps earlier (TokenHistory)
+  // Before each episode, wait this long for a policy server (matched both ways), so that no
+  // episode starts by holding through discovery; -1: until one appears or `stop`.
+  int64_t server_wait_ns = -1;
 };
 
 // Latency of one accepted reply, split by stage (microseconds).

@@ -65,7 +65,8 @@ TEST(RunnerTest, AnObservationThatCannotBeSentEndsItsEpisodeAsAnErrorReportedOnc
   LongInstructionEnv env(spec);
   NeverCalledDecoder decoder;
   for (ClockMode clock : {ClockMode::kSim, ClockMode::kWall}) {
-    Runner runner(participant.get(), spec, &env, &decoder, {.clock = clock, .suite = "spatial"});
+    Runner runner(participant.get(), spec, &env, &decoder,
+                  {.clock = clock, .suite = "spatial", .server_wait_ns = 0});
     // A runner that holds instead stops after 20 s here, and the checks below fail.
     std::atomic<bool> stop{false}, finished{false};
     std::thread guard([&] {
