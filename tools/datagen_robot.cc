@@ -1,6 +1,8 @@
 // anyact datagen robot --embodiment E [--suite S | --nav SPLIT] --demos N --out F.h5: demos of
 // any robot whose binding has an expert (sim::Environment::ExpertAction), in the dataset layout,
-// through the recorder `client --record` uses. Only successful episodes are kept unless
+// through the recorder `client --record` uses. --demos counts per task for task robots, as
+// `datagen arm` does, and in all for navigating robots (an episode each, as `datagen nav`). Only
+// successful episodes are kept unless
 // --keep-failures. Task robots start from initial states --first-trial on, so the demos are
 // disjoint from the evaluation's (states 0..49); navigating robots take a split's episodes in
 // order (train by default, disjoint from val_seen and val_unseen). The file holds no latent
@@ -9,6 +11,7 @@
 #include "tools/datagen_robot.h"
 
 #include <cstdio>
+#include <map>
 #include <memory>
 
 #include "core/error.h"
@@ -84,12 +87,20 @@ int Run(const DatagenRobotOptions& o) {
                             "its binding has no expert (Environment::ExpertAction); record demos "
                             "with `anyact client --record` instead");
   sdk::EpisodeRecorder recorder = sdk::EpisodeRecorder::Create(o.out, spec, ro);
-  core::Progress progress("datagen " + spec.name, o.demos);
+  // Each task's demos (navigation: one task in all, every episode its own).
+  std::map<int, int> kept;
+  if (!spec.navigates())
+    for (const sim::EpisodeSpec& e : candidates) kept[e.task] = 0;
+  auto key = [&](const sim::EpisodeSpec& e) { return spec.navigates() ? -1 : e.task; };
+  if (spec.navigates()) kept[-1] = 0;
+  const int wanted = o.demos * static_cast<int>(kept.size());
+  core::Progress progress("datagen " + spec.name, wanted);
   int tried = 0, succeeded = 0;
   long steps = 0;
   sim::EnvObservation obs;
   for (const sim::EpisodeSpec& e : candidates) {
-    if (recorder.demos() >= o.demos) break;
+    if (recorder.demos() >= wanted) break;
+    if (kept[key(e)] >= o.demos) continue;
     env->Reset(e);
     sdk::EpisodeReport report{.spec = e, .episode_id = sdk::EpisodeId(suite, 0, e)};
     while (!env->Done()) {
@@ -105,10 +116,12 @@ int Run(const DatagenRobotOptions& o) {
     ++tried;
     succeeded += report.outcome.success;
     steps += report.outcome.steps;
-    if (report.outcome.success || o.keep_failures)
+    if (report.outcome.success || o.keep_failures) {
       recorder.End(report);
-    else
+      ++kept[key(e)];
+    } else {
       recorder.Discard();
+    }
     progress.Update(recorder.demos());
   }
   const int written = recorder.demos();
@@ -117,11 +130,18 @@ int Run(const DatagenRobotOptions& o) {
   std::printf("|---|---|---|---|---|---|\n| %s | %s | %d | %.1f%% | %d | %.1f |\n",
               spec.name.c_str(), suite.c_str(), tried, 100.0 * succeeded / std::max(1, tried),
               written, double(steps) / std::max(1, tried));
-  if (written < o.demos) {
-    core::LogError("{}: {} of {} demos: the expert failed too often or the episodes ran out", o.out,
-                   written, o.demos);
-    return 1;
+  int short_tasks = 0;
+  for (const auto& [task, n] : kept) {
+    if (n >= o.demos) continue;
+    ++short_tasks;
+    if (spec.navigates())
+      core::LogError("{}: {} of {} demos: the expert failed too often or the episodes ran out",
+                     o.out, n, o.demos);
+    else
+      core::LogError("{}: task {} has {} of {} demos: its expert failed too often", o.out, task, n,
+                     o.demos);
   }
+  if (short_tasks > 0) return 1;
   return 0;
 }
 
@@ -142,7 +162,8 @@ void RegisterDatagenRobot(CLI::App* datagen) {
   sub->add_option("--tasks", o->tasks, "task ids (navigation: episode indices); default all")
       ->delimiter(',')
       ->check(CLI::Range(0, 100000000));
-  sub->add_option("--demos", o->demos, "demos to write")
+  sub->add_option("--demos", o->demos,
+                  "demos per task (navigating robots: in all, an episode each)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000000));
   sub->add_option("--first-trial", o->first_trial,

@@ -2,6 +2,7 @@
 // template and registers it; `anyact datagen robot` records a robot's expert demos. Both refuse a
 // mistake before writing anything.
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -73,14 +74,18 @@ TEST_F(NewRobotTest, ABadNameWritesNothing) {
 
 TEST_F(NewRobotTest, DatagenRobotRecordsTheExpertsDemosFromStatesTheEvaluationDoesNotUse) {
   const std::string out = dir_ + "/reach.h5";
-  ASSERT_EQ(Run({"datagen", "robot", "--embodiment", "template", "--suite", "reach", "--demos", "6",
+  // --demos counts per task, as `datagen arm` does: 2 for each of reach's 4 tasks.
+  ASSERT_EQ(Run({"datagen", "robot", "--embodiment", "template", "--suite", "reach", "--demos", "2",
                  "--out", out}),
             0)
       << ReadFile(log_);
-  EXPECT_NE(ReadFile(log_).find("| template | reach | 6 | 100.0% | 6 |"), std::string::npos)
+  EXPECT_NE(ReadFile(log_).find("| template | reach | 8 | 100.0% | 8 |"), std::string::npos)
       << ReadFile(log_);
   const learning::DatasetReader reader = learning::DatasetReader::Open(out);
-  ASSERT_EQ(reader.size(), 6);
+  ASSERT_EQ(reader.size(), 8);
+  std::map<std::string, int> per_task;
+  for (int i = 0; i < reader.size(); ++i) ++per_task[reader.Read(i).attributes.at("task_id")];
+  EXPECT_EQ(per_task, (std::map<std::string, int>{{"0", 2}, {"1", 2}, {"2", 2}, {"3", 2}}));
   EXPECT_EQ(reader.attributes().at("generator"), "anyact datagen robot");
   for (int i = 0; i < reader.size(); ++i) {
     const learning::Demo d = reader.Read(i);
