@@ -6,6 +6,14 @@
 #include <filesystem>
 
 namespace anyact::learning::hdf5 {
+namespace {
+
+// After a failed write (a full disk) HDF5 keeps a dataset it could not close, and its own exit
+// handler crashes on it, turning a clear error into a segfault. Every writer closes its file
+// itself, so that handler has nothing to do: it is never registered (before any HDF5 call).
+[[maybe_unused]] const bool kNoExitHandler = H5dont_atexit() >= 0;
+
+}  // namespace
 
 // The deepest (most specific) message on HDF5's error stack, then clears the stack.
 std::string Hdf5Detail() {

@@ -263,5 +263,30 @@ TEST(DatagenArmTest, AKilledWorkerIsReportedAndTheRerunResumes) {
   std::filesystem::remove_all(dir);
 }
 
+// A failure only a worker meets (a full disk: files may grow to 256 KiB, and SIGXFSZ is ignored so
+// the write fails instead of killing the writer): the worker's own words reach the user's terminal,
+// before the parent's line that names the worker.
+TEST(DatagenArmTest, AWorkersOwnErrorReachesTheUsersTerminal) {
+  const std::string dir = ::testing::TempDir() + "anyact_datagen_arm_full";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/full.h5", log = dir + "/run.txt";
+  const std::string cmd = std::string("trap '' XFSZ; ulimit -f 256; exec ") + ANYACT_BIN +
+                          " datagen arm --embodiment arm7 --suite spatial --task 0 --demos 2"
+                          " --workers 1 --size 64 --out " +
+                          file + " >" + log + " 2>&1";
+  auto run = core::Subprocess::Start({"/bin/sh", "-c", cmd});
+  EXPECT_EQ(run.Wait(300s), 1) << testing::ReadFile(log);
+  const std::string text = testing::ReadFile(log);
+  // HDF5's own exit handler used to crash on the failed file: "killed by signal 11" instead.
+  const size_t own = text.find("full.h5.part-0: data/demo_0"),
+               parent = text.find("worker 0 of 1 ended with exit code 1 (its error is above)");
+  ASSERT_NE(own, std::string::npos) << text;
+  EXPECT_NE(text.find("File too large", own), std::string::npos) << text;
+  ASSERT_NE(parent, std::string::npos) << text;
+  EXPECT_LT(own, parent) << text;
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace anyact::tools
