@@ -10,6 +10,7 @@
 //   EpisodeOutcome o = env->Outcome();
 
 #include <cstdint>
+#include <map>
 #include <span>
 #include <string>
 #include <utility>
@@ -28,6 +29,9 @@ struct EnvObservation {
   std::vector<uint8_t> rgb;    // height x width x 3, row-major, top row first
   std::vector<float> proprio;  // the spec's proprio_dim values (empty for navigation)
   std::string instruction;
+  // Named state for datasets only, never sent to the policy (arms: LIBERO's ee_pos, ee_ori,
+  // gripper_states, joint_states); the same keys and widths at every step of an episode.
+  std::map<std::string, std::vector<float>> low_dim;
 };
 
 struct StepResult {

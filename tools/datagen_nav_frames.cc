@@ -2,6 +2,7 @@
 // writes the shared HDF5 dataset (frames, actions, instruction, embodiment). Resumable: an
 // existing file is appended to from the first episode it does not hold yet. `--distractors N`
 // draws N walkers (walkers.h) into the frames: task-irrelevant motion that the actions never see.
+// `--depth` also stores each frame's depth (metres, float16) beside it, as VLN-CE's depth sensor.
 
 #include <cstdio>
 #include <filesystem>
@@ -32,6 +33,7 @@ struct DatagenNavOptions {
   int limit = 0;
   int size = 128;
   int distractors = 0;
+  bool depth = false;
 };
 
 // One demo: the frame before each action, and the action taken (VLN-CE's gt actions).
@@ -58,6 +60,7 @@ learning::Demo Record(const nav::Episode& e, const nav::GroundTruth& gt, nav::Wo
     camera.Render(*world, pose, &frame,
                   walkers.At(static_cast<double>(t) / nav::kControlRateHz, pose));
     d.frames.insert(d.frames.end(), frame.rgb.begin(), frame.rgb.end());
+    d.depth.insert(d.depth.end(), frame.depth.begin(), frame.depth.end());
     d.actions.push_back(static_cast<float>(a));
     world->Step(a);
   }
@@ -79,7 +82,8 @@ int Run(const DatagenNavOptions& o) {
                              {"split", o.split},
                              {"episodes", o.episodes},
                              {"size", std::to_string(o.size)},
-                             {"distractors", std::to_string(o.distractors)}};
+                             {"distractors", std::to_string(o.distractors)},
+                             {"depth", o.depth ? "1" : "0"}};
   CheckSettings("datagen nav", o.out, settings);
   CheckOutputFile("datagen nav", "--out", o.out);
   Settings attributes = settings;
@@ -91,6 +95,7 @@ int Run(const DatagenNavOptions& o) {
     std::fprintf(stderr, "datagen nav: %s holds %zu demos; resuming\n", o.out.c_str(), first);
   nav::CameraParams cp;
   cp.width = cp.height = o.size;
+  cp.depth = o.depth;
   const nav::Camera camera(cp);
   std::map<uint64_t, std::unique_ptr<nav::House>> houses;
   core::Progress progress("datagen nav " + o.split, static_cast<int64_t>(n - std::min(first, n)));
@@ -121,6 +126,7 @@ void RegisterDatagenNav(CLI::App* datagen) {
       ->check(CLI::Range(0, 100000000));
   sub->add_option("--size", o->size, "camera image size in pixels")->capture_default_str();
   AddWalkersOption(sub, &o->distractors);
+  sub->add_flag("--depth", o->depth, "also store each frame's depth (metres) beside it");
   SetAction(sub, [o] { return Run(*o); });
 }
 

@@ -140,6 +140,15 @@ void EpisodeRecorder::Step(const EpisodeReport& r, const StepRecord& step) {
                          step.held ? " (a hold)" : "", d.action_dim));
   d.frames.insert(d.frames.end(), obs.rgb.begin(), obs.rgb.end());
   d.proprio.insert(d.proprio.end(), obs.proprio.begin(), obs.proprio.end());
+  for (const auto& [key, values] : obs.low_dim) {
+    learning::LowDimSeries& series = d.low_dim[key];
+    if (d.num_steps == 0) series.dim = static_cast<int>(values.size());
+    if (series.dim != static_cast<int>(values.size()) ||
+        series.values.size() != size_t(series.dim) * d.num_steps)
+      s.Bad(r, fmt::format("state '{}' of {} values at step {}, {} before", key, values.size(),
+                           d.num_steps, series.dim));
+    series.values.insert(series.values.end(), values.begin(), values.end());
+  }
   if (no_action) {
     d.actions.insert(d.actions.end(), size_t(d.action_dim), kNoAction);
   } else {

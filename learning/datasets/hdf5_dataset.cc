@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "learning/datasets/env_args.h"
 #include "learning/datasets/feature_io.h"
 #include "learning/datasets/hdf5_io.h"
 #include "learning/datasets/latent_labels.h"
@@ -23,8 +24,32 @@ namespace {
 // Attributes the layout itself uses; user attributes may not shadow them.
 const std::set<std::string> kDemoReserved = {"num_samples",   "instruction",     "embodiment",
                                              "embodiment_id", "control_rate_hz", "success",
-                                             "camera"};
-const std::set<std::string> kFileReserved = {"total"};
+                                             "camera",        "env_args"};
+const std::set<std::string> kFileReserved = {"total", "env_args"};
+
+// The rank of a numeric dataset; -1 for anything else (a group, a string dataset).
+int DatasetRank(hid_t loc, const std::string& name, const std::string& where) {
+  H5O_info_t info;
+  if (H5Oget_info_by_name2(loc, name.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0)
+    Fail("{}/{}: cannot inspect", where, name);
+  if (info.type != H5O_TYPE_DATASET) return -1;
+  const Handle set =
+      Own(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), where + "/" + name + ": cannot open");
+  const Handle type(H5Dget_type(set.get()));
+  const H5T_class_t cls = H5Tget_class(type.get());
+  if (cls != H5T_INTEGER && cls != H5T_FLOAT) return -1;
+  const Handle space(H5Dget_space(set.get()));
+  return H5Sget_simple_extent_ndims(space.get());
+}
+
+// obs/ names the layout gives other meanings; a low-dimensional key may not take them.
+bool EndsWith(const std::string& name, const std::string& end) {
+  return name.size() >= end.size() && name.compare(name.size() - end.size(), end.size(), end) == 0;
+}
+bool IsLowDimKey(const std::string& name) {
+  return name != "proprio" && name != "features" && !EndsWith(name, "_rgb") &&
+         !EndsWith(name, "_depth");
+}
 
 // "frames has 100 bytes, num_steps 2 x 16 x 12 x 3 = 1152 expected" when the count is wrong.
 void CheckCount(const std::string& where, const std::string& field, size_t actual,
@@ -66,6 +91,9 @@ void Validate(const Demo& d, const std::string& where) {
           "{}: camera '{}' must be non-empty and contain no '/'", where, d.camera);
   CheckCount(where, "frames", d.frames.size(), "bytes",
              {{"num_steps", d.num_steps}, {"", d.height}, {"", d.width}, {"", 3}});
+  if (!d.depth.empty())
+    CheckCount(where, "depth", d.depth.size(), "values",
+               {{"num_steps", d.num_steps}, {"", d.height}, {"", d.width}});
   CheckCount(where, "proprio", d.proprio.size(), "values",
              {{"num_steps", d.num_steps}, {"proprio_dim", d.proprio_dim}});
   CheckCount(where, "actions", d.actions.size(), "values",
@@ -74,6 +102,15 @@ void Validate(const Demo& d, const std::string& where) {
   CheckText(where, "embodiment", d.embodiment);
   CheckText(where, "camera", d.camera);
   CheckAttributes(where, d.attributes, kDemoReserved);
+  for (const auto& [key, series] : d.low_dim) {
+    Require(!key.empty() && key.find('/') == std::string::npos && IsLowDimKey(key),
+            "{}: low_dim key '{}' must be non-empty, contain no '/' and not be proprio, features "
+            "or end in _rgb or _depth",
+            where, key);
+    Require(series.dim > 0, "{}: low_dim '{}' has dim {}, must be > 0", where, key, series.dim);
+    CheckCount(where, "low_dim '" + key + "'", series.values.size(), "values",
+               {{"num_steps", d.num_steps}, {"dim", series.dim}});
+  }
   if (d.latent.num_tokens > 0) ValidateLatent(d.latent, d.num_steps, where);
 }
 
@@ -87,21 +124,37 @@ void WriteDemo(hid_t group, const Demo& d, const std::string& where) {
   WriteAttr(group, "control_rate_hz", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, &d.control_rate_hz, where);
   WriteAttr(group, "success", H5T_STD_U8LE, H5T_NATIVE_UINT8, &success, where);
   WriteString(group, "camera", d.camera, where);
+  WriteString(group, "env_args", EnvArgsJson(d, true), where);
   for (const auto& [key, value] : d.attributes) WriteString(group, key, value, where);
 
   const auto t = static_cast<hsize_t>(d.num_steps);
   WriteArray(group, "actions", {t, static_cast<hsize_t>(d.action_dim)}, H5T_IEEE_F32LE,
              H5T_NATIVE_FLOAT, d.actions.data(), false, where);
+  // Sparse, as robomimic and LIBERO store them: the episode ends (and succeeds) at its last step.
+  std::vector<uint8_t> dones(t, 0), rewards(t, 0);
+  if (t > 0) dones.back() = 1, rewards.back() = d.success ? 1 : 0;
+  WriteArray(group, "dones", {t}, H5T_STD_U8LE, H5T_NATIVE_UINT8, dones.data(), false, where);
+  WriteArray(group, "rewards", {t}, H5T_STD_U8LE, H5T_NATIVE_UINT8, rewards.data(), false, where);
   const Handle obs = Own(H5Gcreate2(group, "obs", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                          where + ": cannot create group 'obs'");
   if (d.proprio_dim > 0) {
     WriteArray(obs.get(), "proprio", {t, static_cast<hsize_t>(d.proprio_dim)}, H5T_IEEE_F32LE,
                H5T_NATIVE_FLOAT, d.proprio.data(), false, where + "/obs");
   }
+  for (const auto& [key, series] : d.low_dim) {
+    WriteArray(obs.get(), key, {t, static_cast<hsize_t>(series.dim)}, H5T_IEEE_F32LE,
+               H5T_NATIVE_FLOAT, series.values.data(), false, where + "/obs");
+  }
   if (d.height > 0 && d.width > 0) {
     WriteArray(obs.get(), d.camera + "_rgb",
                {t, static_cast<hsize_t>(d.height), static_cast<hsize_t>(d.width), 3}, H5T_STD_U8LE,
                H5T_NATIVE_UINT8, d.frames.data(), true, where + "/obs");
+  }
+  if (!d.depth.empty()) {
+    const Handle half = HalfType();
+    WriteArray(obs.get(), d.camera + "_depth",
+               {t, static_cast<hsize_t>(d.height), static_cast<hsize_t>(d.width), 1}, half.get(),
+               H5T_NATIVE_FLOAT, d.depth.data(), true, where + "/obs");
   }
   if (d.latent.num_tokens > 0) hdf5::WriteLatent(group, d.latent, where);
 }
@@ -132,6 +185,7 @@ struct DatasetWriter::State {
   std::vector<std::string> names;  // demo groups in numeric order
   uint64_t next_index = 0;         // after the highest demo_<n>, so gaps never cause a clash
   int64_t total = 0;
+  bool env_args = false;  // the file-level env_args is written (from the first demo)
 };
 
 DatasetWriter::DatasetWriter(std::unique_ptr<State> state) : state_(std::move(state)) {}
@@ -187,6 +241,7 @@ DatasetWriter DatasetWriter::Append(const std::string& path) {
     s->names.push_back(name);
     s->next_index = number + 1;
   }
+  s->env_args = OpenAttr(s->data.get(), "env_args", path + ": data").ok();
   return DatasetWriter(std::move(s));
 }
 
@@ -212,6 +267,9 @@ void DatasetWriter::Write(const Demo& demo) {
   s.names.push_back(name);
   s.next_index += 1;
   s.total += demo.num_steps;
+  if (!s.env_args)
+    WriteString(s.data.get(), "env_args", EnvArgsJson(demo, false), s.path + ": data");
+  s.env_args = true;
   WriteAttr(s.data.get(), "total", H5T_STD_I64LE, H5T_NATIVE_INT64, &s.total, s.path + ": data");
   if (H5Fflush(s.file.get(), H5F_SCOPE_LOCAL) < 0) Fail("{}: cannot flush", s.path);
 }
@@ -322,6 +380,15 @@ Demo DatasetReader::Read(int index, const ReadParts& parts) const {
   const auto proprio =
       ReadArray(obs.get(), "proprio", 2, *steps, H5T_NATIVE_FLOAT, false, at, &d.proprio);
   if (!proprio.empty()) d.proprio_dim = static_cast<int>(proprio[1]);
+  for (const std::string& key : ListNames(obs.get(), at)) {
+    // A foreign file's other obs (object states, depth images) are not low-dimensional series.
+    if (!IsLowDimKey(key) || DatasetRank(obs.get(), key, at) != 2) continue;
+    LowDimSeries series;
+    const auto dims =
+        ReadArray(obs.get(), key, 2, *steps, H5T_NATIVE_FLOAT, true, at, &series.values);
+    series.dim = static_cast<int>(dims[1]);
+    d.low_dim[key] = std::move(series);
+  }
   if (parts.features) d.features = hdf5::ReadFeatures(obs.get(), *steps, where);
   if (!parts.frames) return d;
   const std::string rgb = d.camera + "_rgb";
@@ -331,6 +398,13 @@ Demo DatasetReader::Read(int index, const ReadParts& parts) const {
     d.height = static_cast<int>(frames[1]);
     d.width = static_cast<int>(frames[2]);
   }
+  const std::string depth = d.camera + "_depth";
+  const auto depth_dims =
+      ReadArray(obs.get(), depth, 4, *steps, H5T_NATIVE_FLOAT, false, at, &d.depth);
+  if (!depth_dims.empty() && (depth_dims[1] != hsize_t(d.height) ||
+                              depth_dims[2] != hsize_t(d.width) || depth_dims[3] != 1))
+    Malformed("{}/{}: {} x {} x {}, the frames are {} x {} x 1", at, depth, depth_dims[1],
+              depth_dims[2], depth_dims[3], d.height, d.width);
   return d;
 }
 

@@ -1,11 +1,16 @@
 #pragma once
 // Demonstration datasets in HDF5 with the robomimic/LIBERO layout, shared by every simulator:
-//   data                  attrs: total (steps over all demos) and the file-level attributes
+//   data                  attrs: total (steps over all demos), env_args (robomimic's JSON, from
+//                                the first demo) and the file-level attributes
 //   data/demo_<n>         attrs: num_samples, instruction, embodiment, embodiment_id,
-//                                control_rate_hz, success, camera, and the demo's attributes
+//                                control_rate_hz, success, camera, env_args (with the task), and
+//                                the demo's attributes
 //   data/demo_<n>/actions            T x A float32
+//   data/demo_<n>/dones, rewards     T uint8: 1 at the last step (rewards: when it succeeded)
 //   data/demo_<n>/obs/proprio        T x P float32 (only when P > 0)
+//   data/demo_<n>/obs/<key>          T x K float32 low-dimensional state (LIBERO's ee_pos, ...)
 //   data/demo_<n>/obs/<camera>_rgb   T x H x W x 3 uint8, one gzip'd chunk per frame (H*W > 0)
+//   data/demo_<n>/obs/<camera>_depth T x H x W x 1 float16 metres, chunked as the frames (optional)
 //   data/demo_<n>/obs/features       T x P x D float16 patch features (after `anyact features`)
 //   data/demo_<n>/latent/tokens      T x N int32 latent action codes   (after `anyact label`)
 //   data/demo_<n>/latent/history     T x N int32, -1 where there is no history
@@ -34,6 +39,13 @@ struct LatentLabels {
   std::vector<int32_t> tokens, history;  // T x N, row-major
 };
 
+// A low-dimensional observation series beside proprio: T x dim, row-major.
+struct LowDimSeries {
+  int dim = 0;
+  std::vector<float> values;
+  bool operator==(const LowDimSeries&) const = default;
+};
+
 // One demonstration: T steps of frames, proprioception and actions, with its metadata.
 struct Demo {
   std::string instruction;
@@ -45,12 +57,16 @@ struct Demo {
   int num_steps = 0;                 // T
   int height = 0, width = 0;         // frame size; frames may be empty (0x0) for action-only data
   std::vector<uint8_t> frames;       // T x H x W x 3, row-major
+  std::vector<float> depth;          // T x H x W metres along the optical axis; empty: none
   int proprio_dim = 0;
   std::vector<float> proprio;  // T x proprio_dim
   int action_dim = 0;
   std::vector<float> actions;                     // T x action_dim
   std::map<std::string, std::string> attributes;  // extra metadata (episode id, house, ...)
-  LatentLabels latent;                            // written when latent.num_tokens > 0
+  // Named state series under obs/ (arms: ee_pos, ee_ori as a quaternion, gripper_states,
+  // joint_states, as LIBERO stores them); a key may not be proprio, features or end in _rgb.
+  std::map<std::string, LowDimSeries> low_dim;
+  LatentLabels latent;     // written when latent.num_tokens > 0
   PatchFeatures features;  // read with ReadParts::features; written by WriteFeatures only
 };
 

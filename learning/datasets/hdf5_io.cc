@@ -62,6 +62,16 @@ void WriteAttr(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_ty
   }
 }
 
+// Sign bit 15, exponent 10..14, mantissa 0..9.
+Handle HalfType() {
+  const Handle t = Own(H5Tcopy(H5T_IEEE_F32LE), "half float type");
+  if (H5Tset_fields(t.get(), 15, 10, 5, 0, 10) < 0 || H5Tset_precision(t.get(), 16) < 0 ||
+      H5Tset_size(t.get(), 2) < 0 || H5Tset_ebias(t.get(), 15) < 0) {
+    Fail("cannot define the half float type");
+  }
+  return Own(H5Tcopy(t.get()), "half float type");
+}
+
 // Variable-length UTF-8, which h5py reads back as str.
 void WriteString(hid_t obj, const std::string& name, const std::string& value,
                  const std::string& where) {
@@ -158,15 +168,19 @@ std::map<std::string, std::string> ReadStringAttrs(hid_t obj, const std::set<std
   return values;
 }
 
-// demo_<n> links under data in numeric order, the order robomimic's int(name[5:]) sort gives.
-std::vector<std::pair<uint64_t, std::string>> ListDemos(hid_t data, const std::string& path) {
+std::vector<std::string> ListNames(hid_t group, const std::string& where) {
   std::vector<std::string> names;
   hsize_t position = 0;
   const herr_t status =
-      H5Literate(data, H5_INDEX_NAME, H5_ITER_NATIVE, &position, CollectName<H5L_info_t>, &names);
-  if (status < 0) Fail("{}: cannot list group 'data'", path);
+      H5Literate(group, H5_INDEX_NAME, H5_ITER_NATIVE, &position, CollectName<H5L_info_t>, &names);
+  if (status < 0) Fail("{}: cannot list its members", where);
+  return names;
+}
+
+// demo_<n> links under data in numeric order, the order robomimic's int(name[5:]) sort gives.
+std::vector<std::pair<uint64_t, std::string>> ListDemos(hid_t data, const std::string& path) {
   std::vector<std::pair<uint64_t, std::string>> demos;
-  for (const std::string& name : names) {
+  for (const std::string& name : ListNames(data, path + ": group 'data'")) {
     const bool numbered =
         name.size() > 5 && name.size() <= 5 + 18 && name.rfind("demo_", 0) == 0 &&
         std::all_of(name.begin() + 5, name.end(), [](char c) { return c >= '0' && c <= '9'; });

@@ -73,6 +73,9 @@ Handle Utf8Type();
 void WriteAttr(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type,
                const void* value, const std::string& where);
 
+// IEEE binary16, which h5py reads as numpy float16; HDF5 converts float32 to and from it.
+Handle HalfType();
+
 // Variable-length UTF-8, which h5py reads back as str.
 void WriteString(hid_t obj, const std::string& name, const std::string& value,
                  const std::string& where);
@@ -93,6 +96,9 @@ std::map<std::string, std::string> ReadStringAttrs(hid_t obj, const std::set<std
 
 // demo_<n> links under data in numeric order, the order robomimic's int(name[5:]) sort gives.
 std::vector<std::pair<uint64_t, std::string>> ListDemos(hid_t data, const std::string& path);
+
+// The names of a group's links, in HDF5's name order.
+std::vector<std::string> ListNames(hid_t group, const std::string& where);
 
 // Tells apart the ways opening fails: missing, not HDF5, truncated or otherwise corrupt.
 Handle OpenFile(const std::string& path, unsigned flags);

@@ -26,16 +26,6 @@ namespace {
 
 constexpr char kName[] = "features";
 
-// IEEE binary16 (h5py reads it as numpy float16): sign bit 15, exponent 10..14, mantissa 0..9.
-Handle HalfType() {
-  const Handle t = Own(H5Tcopy(H5T_IEEE_F32LE), "half float type");
-  if (H5Tset_fields(t.get(), 15, 10, 5, 0, 10) < 0 || H5Tset_precision(t.get(), 16) < 0 ||
-      H5Tset_size(t.get(), 2) < 0 || H5Tset_ebias(t.get(), 15) < 0) {
-    Fail("cannot define the half float type");
-  }
-  return Own(H5Tcopy(t.get()), "half float type");
-}
-
 }  // namespace
 
 void ValidateFeatures(const PatchFeatures& f, int64_t num_steps, const std::string& where) {

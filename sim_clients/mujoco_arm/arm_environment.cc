@@ -47,6 +47,7 @@ class ArmEnvironment : public sim::Environment {
     for (int i = 0; i < kSettleSteps; ++i) (void)robot.Step(robot.NoOp());
     steps_ = kSettleSteps;
     grip_ = robot.NoOp().back();
+    previous_ori_.clear();
     success_ = false;
     done_ = steps_ >= limit_;
   }
@@ -67,6 +68,9 @@ class ArmEnvironment : public sim::Environment {
     out->height = renderer_->height();
     out->proprio = robot.Proprio();
     out->instruction = scene_->task().instruction;
+    out->low_dim = robot.LowDimState();
+    KeepQuaternionSide(previous_ori_, &out->low_dim["ee_ori"]);
+    previous_ori_ = out->low_dim["ee_ori"];
   }
 
   StepResult Apply(std::span<const float> action) override {
@@ -124,8 +128,9 @@ class ArmEnvironment : public sim::Environment {
   int renderer_task_ = -1;
   ArmScene* scene_ = nullptr;  // the current episode's, in scenes_
   int task_ = -1;
-  int steps_ = 0;     // settle steps included, as StepLimit counts them
-  double grip_ = -1;  // the last gripper command: -1 open
+  int steps_ = 0;                    // settle steps included, as StepLimit counts them
+  double grip_ = -1;                 // the last gripper command: -1 open
+  std::vector<float> previous_ori_;  // the last observed ee_ori, for a continuous series
   bool success_ = false;
   bool done_ = true;  // no episode before the first Reset
 };

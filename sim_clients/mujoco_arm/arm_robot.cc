@@ -230,4 +230,27 @@ std::vector<float> ArmRobot::Proprio() const {
           static_cast<float>(data_->qpos[finger_qpos_[1]])};
 }
 
+std::map<std::string, std::vector<float>> ArmRobot::LowDimState() const {
+  const Pose3 p = GripperPose();
+  std::map<std::string, std::vector<float>> state;
+  state["ee_pos"] = {static_cast<float>(p.position[0]), static_cast<float>(p.position[1]),
+                     static_cast<float>(p.position[2])};
+  state["ee_ori"] = {static_cast<float>(p.quat[0]), static_cast<float>(p.quat[1]),
+                     static_cast<float>(p.quat[2]), static_cast<float>(p.quat[3])};
+  state["gripper_states"] = {static_cast<float>(data_->qpos[finger_qpos_[0]]),
+                             static_cast<float>(data_->qpos[finger_qpos_[1]])};
+  std::vector<float>& joints = state["joint_states"];
+  for (size_t i = 0; i < design_.joints.size(); ++i)
+    joints.push_back(static_cast<float>(data_->qpos[model_->jnt_qposadr[i]]));
+  return state;
+}
+
+void KeepQuaternionSide(const std::vector<float>& previous, std::vector<float>* q) {
+  if (previous.size() != 4 || q->size() != 4) return;
+  float dot = 0;
+  for (int i = 0; i < 4; ++i) dot += previous[i] * (*q)[i];
+  if (dot < 0)
+    for (float& v : *q) v = -v;
+}
+
 }  // namespace anyact::sim::arm

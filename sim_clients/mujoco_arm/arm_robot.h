@@ -4,6 +4,7 @@
 // joint deltas directly. Each action is held for one control period of physics.
 
 #include <array>
+#include <map>
 #include <span>
 #include <string>
 #include <vector>
@@ -19,6 +20,9 @@ namespace anyact::sim::arm {
 Pose3 DownPose(const std::array<double, 3>& position, double yaw);
 // The yaw of a pose's x axis in the world's xy plane.
 double YawOf(const Pose3& pose);
+// q and -q are one rotation: flips `q` (4 values) onto `previous`'s side, so that a series of
+// quaternions stays continuous (a gripper pointing down sits where a fixed sign rule flips).
+void KeepQuaternionSide(const std::vector<float>& previous, std::vector<float>* q);
 
 class ArmRobot {
  public:
@@ -41,6 +45,9 @@ class ArmRobot {
   double GripperOpening() const;  // between the fingers, metres (0 closed)
   // LIBERO's 8-D robot state: gripper position, axis-angle, the two finger slides.
   std::vector<float> Proprio() const;
+  // LIBERO's low-dimensional keys: ee_pos (3), ee_ori (the gripper's quaternion w, x, y, z),
+  // gripper_states (the two finger slides) and joint_states (one per arm joint).
+  std::map<std::string, std::vector<float>> LowDimState() const;
   const ArmDesign& design() const { return design_; }
   const mjModel* model() const { return model_.get(); }
   mjData* data() { return data_.get(); }

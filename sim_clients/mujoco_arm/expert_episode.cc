@@ -97,6 +97,7 @@ learning::Demo ReplayAndRecord(ArmScene* scene, int index, const std::vector<Act
                   {"distractor_size", std::to_string(distractors.scale())},
                   {"distractor_motion", Distractors::Name(distractors.motion())}};
   std::vector<uint8_t> rgb;
+  std::vector<float> previous_ori;
   for (size_t i = 0; i < actions.size(); ++i) {
     const Action& a = actions[i];
     if (renderer) {
@@ -107,6 +108,14 @@ learning::Demo ReplayAndRecord(ArmScene* scene, int index, const std::vector<Act
     }
     const std::vector<float> proprio = robot.Proprio();
     d.proprio.insert(d.proprio.end(), proprio.begin(), proprio.end());
+    std::map<std::string, std::vector<float>> state = robot.LowDimState();
+    if (i > 0) KeepQuaternionSide(previous_ori, &state["ee_ori"]);
+    previous_ori = state["ee_ori"];
+    for (auto& [key, values] : state) {
+      learning::LowDimSeries& series = d.low_dim[key];
+      series.dim = static_cast<int>(values.size());
+      series.values.insert(series.values.end(), values.begin(), values.end());
+    }
     for (double v : labels.empty() ? a : labels[i]) d.actions.push_back(static_cast<float>(v));
     ++d.num_steps;
     (void)robot.Step(a);

@@ -2,6 +2,7 @@
 // read back: the frames and actions of each demo are its episode's expert rollout, and walkers
 // (--distractors) change the frames but not the actions.
 
+#include <algorithm>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -72,13 +73,30 @@ TEST(DatagenNavTest, WritesExpertRolloutsAsDemosAndResumes) {
   EXPECT_EQ(drawn.actions, plain.actions);
   ASSERT_EQ(drawn.frames.size(), plain.frames.size());
   EXPECT_NE(drawn.frames, plain.frames);
+  EXPECT_TRUE(plain.depth.empty()) << "depth only when asked";
+
+  // --depth: a depth image beside every frame, the same frames, metres within the camera's range.
+  const std::string deep = dir + "/depth.h5";
+  auto with_depth = core::Subprocess::Start(
+      {ANYACT_BIN, "datagen", "nav", "--episodes", dir + "/r2r", "--split", "val_unseen", "--limit",
+       "1", "--size", "32", "--depth", "--out", deep},
+      dir + ".depth.txt");
+  ASSERT_EQ(with_depth.Wait(120s), 0);
+  const learning::Demo depth = learning::DatasetReader::Open(deep).Read(0);
+  EXPECT_EQ(depth.frames, plain.frames);
+  ASSERT_EQ(depth.depth.size(), size_t(depth.num_steps) * 32 * 32);
+  const auto [lo, hi] = std::minmax_element(depth.depth.begin(), depth.depth.end());
+  EXPECT_GT(*lo, 0.f);
+  EXPECT_LE(*hi, 30.f);
+  EXPECT_LT(*lo, *hi);
 
   // Resuming with another split, size or walker count is refused and leaves the file as it was.
   const auto size_before = std::filesystem::file_size(file);
   for (const std::vector<std::string>& other :
        {std::vector<std::string>{"--split", "train", "--size", "32"},
         std::vector<std::string>{"--split", "val_unseen", "--size", "64"},
-        std::vector<std::string>{"--split", "val_unseen", "--size", "32", "--distractors", "1"}}) {
+        std::vector<std::string>{"--split", "val_unseen", "--size", "32", "--distractors", "1"},
+        std::vector<std::string>{"--split", "val_unseen", "--size", "32", "--depth"}}) {
     std::vector<std::string> args = {"/bin/sh",    "-c",         "exec \"$0\" \"$@\" 2>&1",
                                      ANYACT_BIN,   "datagen",    "nav",
                                      "--episodes", dir + "/r2r", "--limit",

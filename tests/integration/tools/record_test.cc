@@ -94,6 +94,7 @@ TEST_F(RecordTest, ARecordedArmEpisodeReadsBackAndReplaysToTheLiveFinalState) {
     EXPECT_EQ(d.attributes.at("task"), live.name);
     EXPECT_EQ(d.attributes.at("complete"), "true");
     EXPECT_EQ(d.attributes.at("clock"), "sim");
+    EXPECT_EQ(d.low_dim.size(), 4u);
     EXPECT_EQ(d.attributes.at("final_state_hash"), live.hash);
     EXPECT_EQ(d.success, live.result == "success");
     // The policy's tokens: one reply per step in lock-step, each request carrying the previous
@@ -121,6 +122,15 @@ TEST_F(RecordTest, ARecordedArmEpisodeReadsBackAndReplaysToTheLiveFinalState) {
           << "frame " << t;
       ASSERT_TRUE(std::equal(obs.proprio.begin(), obs.proprio.end(), d.proprio.begin() + t * 8))
           << "proprio " << t;
+      // And LIBERO's state keys beside them (ee_pos, ee_ori, gripper_states, joint_states).
+      ASSERT_EQ(d.low_dim.size(), obs.low_dim.size());
+      for (const auto& [key, values] : obs.low_dim) {
+        const learning::LowDimSeries& series = d.low_dim.at(key);
+        ASSERT_EQ(series.dim, static_cast<int>(values.size())) << key;
+        ASSERT_TRUE(
+            std::equal(values.begin(), values.end(), series.values.begin() + t * series.dim))
+            << key << " " << t;
+      }
       const std::span<const float> action(d.actions.data() + t * 7, 7);
       const sim::StepResult r = env->Apply(action);
       ASSERT_TRUE(std::equal(r.applied.begin(), r.applied.end(), action.begin()))
@@ -156,8 +166,9 @@ TEST_F(RecordTest, AnExistingFileIsRefusedWithoutForceAndReplacedWithIt) {
   EXPECT_FALSE(fs::exists(dir_ + "/hand.h5"));
 }
 
-// A wall-clock robot started before any server holds until one answers: its recording lists
-// those steps, stores them as -1 (navigation applies nothing), and still replays exactly.
+// A wall-clock robot started before any server and told not to wait for one (--server-wait 0)
+// holds until one answers: its recording lists those steps, stores them as -1 (navigation applies
+// nothing), and still replays exactly.
 TEST(RecordHoldsTest, ARobotWaitingForItsServerRecordsItsHoldsAndReplays) {
   const uint32_t domain = testing::TestDomain(93);
   const std::string dir = ::testing::TempDir() + "record_holds_test";
@@ -167,7 +178,7 @@ TEST(RecordHoldsTest, ARobotWaitingForItsServerRecordsItsHoldsAndReplays) {
   core::Subprocess client = testing::StartClient(
       domain,
       {"--embodiment", "planar_nav", "--nav", "val_unseen", "--trials", "2", "--max-steps", "15",
-       "--clock", "wall", "--models", models, "--record", dir + "/nav.h5"},
+       "--clock", "wall", "--server-wait", "0", "--models", models, "--record", dir + "/nav.h5"},
       dir + "/nav.out");
   std::this_thread::sleep_for(std::chrono::seconds(1));  // 5 control periods, no server
   testing::LiveServer server(domain, models, dir + "/server.out");

@@ -44,6 +44,16 @@ Demo MakeDemo(int seed, int steps, int height, int width, int proprio_dim, int a
   for (int i = 0; i < steps * action_dim; ++i) demo.actions.push_back(-1.5f * i + 0.125f * seed);
   demo.attributes = {{"episode_id", "ep" + std::to_string(seed)},
                      {"house", "h" + std::to_string(seed * 3)}};
+  // Depth (exact in float16: multiples of 1/8 below 64 m) beside the frames of the first demo.
+  if (seed == 0 && height > 0)
+    for (int i = 0; i < steps * height * width; ++i) demo.depth.push_back(0.125f * (i % 400));
+  if (proprio_dim > 0) {
+    // LIBERO's low-dimensional keys, two of them: their own widths and values.
+    for (int i = 0; i < steps * 4; ++i) demo.low_dim["ee_ori"].values.push_back(0.5f * i + seed);
+    demo.low_dim["ee_ori"].dim = 4;
+    for (int i = 0; i < steps * 7; ++i) demo.low_dim["joint_states"].values.push_back(-0.1f * i);
+    demo.low_dim["joint_states"].dim = 7;
+  }
   return demo;
 }
 
@@ -58,11 +68,13 @@ void ExpectSameDemo(const Demo& expected, const Demo& actual) {
   EXPECT_EQ(actual.height, expected.height);
   EXPECT_EQ(actual.width, expected.width);
   EXPECT_EQ(actual.frames, expected.frames);
+  EXPECT_EQ(actual.depth, expected.depth);
   EXPECT_EQ(actual.proprio_dim, expected.proprio_dim);
   EXPECT_EQ(actual.proprio, expected.proprio);
   EXPECT_EQ(actual.action_dim, expected.action_dim);
   EXPECT_EQ(actual.actions, expected.actions);
   EXPECT_EQ(actual.attributes, expected.attributes);
+  EXPECT_EQ(actual.low_dim, expected.low_dim);
 }
 
 // The three shapes of demo the simulators produce: with frames, action-only, with proprio.
@@ -80,6 +92,32 @@ std::string WriteThree(const std::string& name) {
 }
 
 using anyact::testing::MessageOf;
+
+// A 1-D uint8 dataset, read with the C API.
+std::vector<uint8_t> ReadBytes(hid_t file, const std::string& name) {
+  const hid_t set = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+  if (set < 0) return {};
+  const hid_t space = H5Dget_space(set);
+  std::vector<uint8_t> out(static_cast<size_t>(H5Sget_simple_extent_npoints(space)));
+  if (H5Dread(set, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0) out.clear();
+  H5Sclose(space);
+  H5Dclose(set);
+  return out;
+}
+
+// A variable-length string attribute of an object, read with the C API.
+std::string ReadText(hid_t file, const std::string& object, const std::string& name) {
+  const hid_t attr = H5Aopen_by_name(file, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+  if (attr < 0) return "";
+  const hid_t type = H5Aget_type(attr);
+  char* text = nullptr;
+  std::string out;
+  if (H5Aread(attr, type, &text) >= 0 && text != nullptr) out = text;
+  H5free_memory(text);
+  H5Tclose(type);
+  H5Aclose(attr);
+  return out;
+}
 
 TEST(Hdf5DatasetTest, RoundTripsThreeDemosFieldExact) {
   const std::string path = WriteThree("roundtrip.hdf5");
@@ -105,9 +143,40 @@ TEST(Hdf5DatasetTest, WritesTheRobomimicLayout) {
   H5Aclose(attr);
   EXPECT_EQ(total, 3 + 5 + 4);
   EXPECT_GT(H5Lexists(file, "data/demo_0/obs/agentview_rgb", H5P_DEFAULT), 0);
+  EXPECT_GT(H5Lexists(file, "data/demo_0/obs/agentview_depth", H5P_DEFAULT), 0);
+  EXPECT_EQ(H5Lexists(file, "data/demo_2/obs/agentview_depth", H5P_DEFAULT), 0);
+  {
+    const hid_t depth = H5Dopen2(file, "data/demo_0/obs/agentview_depth", H5P_DEFAULT);
+    const hid_t type = H5Dget_type(depth);
+    EXPECT_EQ(H5Tget_class(type), H5T_FLOAT);
+    EXPECT_EQ(H5Tget_size(type), 2u);  // float16, as h5py reads it
+    H5Tclose(type);
+    H5Dclose(depth);
+  }
   EXPECT_EQ(H5Lexists(file, "data/demo_0/obs/proprio", H5P_DEFAULT), 0);    // P = 0
   EXPECT_EQ(H5Lexists(file, "data/demo_1/obs/wrist_rgb", H5P_DEFAULT), 0);  // no frames
   EXPECT_GT(H5Lexists(file, "data/demo_2/obs/proprio", H5P_DEFAULT), 0);
+  EXPECT_GT(H5Lexists(file, "data/demo_2/obs/ee_ori", H5P_DEFAULT), 0);
+  EXPECT_GT(H5Lexists(file, "data/demo_2/obs/joint_states", H5P_DEFAULT), 0);
+  // dones and rewards: 1 at the last step; rewards only for a success (demo 0 succeeded, 1 not).
+  for (const auto& [demo, rewarded] : {std::pair{"demo_0", true}, std::pair{"demo_1", false}}) {
+    SCOPED_TRACE(demo);
+    const std::vector<uint8_t> dones = ReadBytes(file, std::string("data/") + demo + "/dones");
+    const std::vector<uint8_t> rewards = ReadBytes(file, std::string("data/") + demo + "/rewards");
+    std::vector<uint8_t> last(dones.size(), 0);
+    ASSERT_FALSE(last.empty());
+    last.back() = 1;
+    EXPECT_EQ(dones, last);
+    if (!rewarded) last.back() = 0;
+    EXPECT_EQ(rewards, last);
+  }
+  // robomimic's env_args, a JSON string on the file and on each demo (with its task there).
+  EXPECT_EQ(ReadText(file, "data", "env_args"),
+            R"({"env_name":"anyact_planar_nav","type":"anyact","env_kwargs":{"embodiment":)"
+            R"("planar_nav","embodiment_id":7,"camera":"agentview","camera_height":16,)"
+            R"("camera_width":12,"control_rate_hz":10.5}})");
+  EXPECT_NE(ReadText(file, "data/demo_2", "env_args").find(R"("embodiment_id":9)"),
+            std::string::npos);
   // Frames are chunked one per step and gzip-compressed.
   const hid_t set = H5Dopen2(file, "data/demo_0/obs/agentview_rgb", H5P_DEFAULT);
   ASSERT_GE(set, 0);
@@ -176,6 +245,16 @@ TEST(Hdf5DatasetTest, WriteRejectsInconsistentSizesNamingTheField) {
   Demo reserved = MakeDemo(0, 2, 0, 0, 0, 2);
   reserved.attributes["success"] = "yes";
   EXPECT_NE(MessageOf([&] { writer.Write(reserved); }).find("'success' is reserved"),
+            std::string::npos);
+  Demo short_series = MakeDemo(0, 2, 0, 0, 3, 2);
+  short_series.low_dim["joint_states"].values.pop_back();
+  EXPECT_NE(MessageOf([&] {
+              writer.Write(short_series);
+            }).find("low_dim 'joint_states' has 13 values, num_steps 2 x dim 7 = 14 expected"),
+            std::string::npos);
+  Demo frames_key = MakeDemo(0, 2, 0, 0, 3, 2);
+  frames_key.low_dim["wrist_rgb"] = {.dim = 1, .values = {1, 2}};
+  EXPECT_NE(MessageOf([&] { writer.Write(frames_key); }).find("low_dim key 'wrist_rgb'"),
             std::string::npos);
   EXPECT_EQ(writer.size(), 0);  // nothing half-written
   writer.Close();

@@ -128,5 +128,32 @@ TEST(ArmDesignTest, EachEmbodimentHasItsOwnActionSpaceAndRate) {
   EXPECT_FALSE(ArmDesignByName("hand").actions_recorded);
 }
 
+// A gripper pointing down has w = 0 (a half turn about a horizontal axis): a fixed sign rule
+// would flip its quaternion between steps; the series keeps to the previous step's side.
+TEST(KeepQuaternionSideTest, FlipsOntoThePreviousSideOnly) {
+  const std::vector<float> previous = {0.01f, 0.8f, 0.6f, 0.f};
+  std::vector<float> opposite = {0.01f, -0.8f, -0.6f, 0.f};
+  KeepQuaternionSide(previous, &opposite);
+  EXPECT_EQ(opposite, (std::vector<float>{-0.01f, 0.8f, 0.6f, 0.f}));
+  std::vector<float> same = {-0.02f, 0.79f, 0.61f, 0.f};
+  KeepQuaternionSide(previous, &same);
+  EXPECT_EQ(same, (std::vector<float>{-0.02f, 0.79f, 0.61f, 0.f}));
+  std::vector<float> first = {0.f, -1.f, 0.f, 0.f};
+  KeepQuaternionSide({}, &first);  // the first step of an episode has nothing to follow
+  EXPECT_EQ(first, (std::vector<float>{0.f, -1.f, 0.f, 0.f}));
+}
+
+TEST_P(ArmRobotTest, LowDimStateHasLiberosKeysAndAUnitQuaternion) {
+  ArmRobot robot(ArmDesignByName(GetParam()));
+  const auto state = robot.LowDimState();
+  EXPECT_EQ(state.at("ee_pos").size(), 3u);
+  EXPECT_EQ(state.at("gripper_states").size(), 2u);
+  EXPECT_EQ(state.at("joint_states").size(), ArmDesignByName(GetParam()).joints.size());
+  const std::vector<float>& q = state.at("ee_ori");
+  ASSERT_EQ(q.size(), 4u);
+  EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 1e-5);
+  EXPECT_NEAR(q[0], 0.0, 0.05) << "home points down: a half turn about a horizontal axis";
+}
+
 }  // namespace
 }  // namespace anyact::sim::arm

@@ -3,6 +3,9 @@
 // should, varied demos are fixed by their seed, and the filtered replay records a demo whose sizes
 // match the embodiment.
 
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "sim_clients/mujoco_arm/expert_episode.h"
@@ -47,6 +50,36 @@ TEST_P(ExpertEpisodeTest, FilteredReplayRecordsADemoOfTheEmbodimentsShape) {
   EXPECT_EQ(d.control_rate_hz, static_cast<float>(design.control_rate_hz));
   EXPECT_EQ(d.attributes.at("actions_used"), design.actions_recorded ? "true" : "false");
   EXPECT_EQ(d.instruction, Task("spatial", 0).instruction);
+  // LIBERO's low-dimensional keys, consistent with proprio: the same position and fingers, a
+  // unit quaternion of the proprio's axis-angle, one value per joint, and no sign flips.
+  ASSERT_EQ(d.low_dim.size(), 4u);
+  const auto& pos = d.low_dim.at("ee_pos");
+  const auto& ori = d.low_dim.at("ee_ori");
+  const auto& grip = d.low_dim.at("gripper_states");
+  const auto& joints = d.low_dim.at("joint_states");
+  EXPECT_EQ(pos.dim, 3);
+  EXPECT_EQ(ori.dim, 4);
+  EXPECT_EQ(grip.dim, 2);
+  EXPECT_EQ(joints.dim, static_cast<int>(design.joints.size()));
+  EXPECT_EQ(joints.values.size(), size_t(d.num_steps) * design.joints.size());
+  for (int t = 0; t < d.num_steps; ++t) {
+    SCOPED_TRACE("step " + std::to_string(t));
+    const float* p = &d.proprio[size_t(t) * 8];
+    const float* q = &ori.values[size_t(t) * 4];
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(pos.values[size_t(t) * 3 + i], p[i]);
+    for (int i = 0; i < 2; ++i) EXPECT_EQ(grip.values[size_t(t) * 2 + i], p[6 + i]);
+    EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 1e-5);
+    // The axis-angle is the quaternion's axis times its angle, up to the quaternion's sign.
+    const double half = std::acos(std::clamp(std::abs(double(q[0])), 0.0, 1.0));
+    const double s = std::sin(half), sign = q[0] < 0 ? -1 : 1;
+    for (int i = 0; i < 3 && s > 1e-3; ++i)
+      EXPECT_NEAR(sign * q[1 + i] / s * 2 * half, p[3 + i], 1e-3);
+    if (t > 0) {
+      double dot = 0;
+      for (int i = 0; i < 4; ++i) dot += q[i] * q[i - 4];
+      EXPECT_GT(dot, 0.9) << "ee_ori flipped sign";
+    }
+  }
 }
 
 TEST_P(ExpertEpisodeTest, VariedDemosSolveTheTaskAndTheirSeedFixesThem) {
