@@ -28,7 +28,9 @@ if [[ -z "${ANYACT_TEST_DOMAIN_BASE:-}" ]]; then
 fi
 echo "test.sh: DDS domains from $ANYACT_TEST_DOMAIN_BASE"
 out=$(mktemp)
-trap 'rm -f "$out"' EXIT
+# Inputs several test processes share (demos, seeded models), built once for this run only.
+export ANYACT_TEST_SHARED_DIR=$(mktemp -d "${TMPDIR:-/tmp}/anyact-test-run-XXXXXX")
+trap 'rm -f "$out"; rm -rf "$ANYACT_TEST_SHARED_DIR"' EXIT
 rc=0
 ctest --test-dir build -L "$labels" --output-on-failure -j 2 --timeout 300 | tee "$out" || rc=$?
 # A skipped test proved nothing: say so where nobody can miss it.

@@ -1,6 +1,7 @@
 #pragma once
 // What the integration tests of `anyact` verbs share: a file's whole text (a process's log), and
-// one seeded models folder per test process. Needs ANYACT_BIN, the anyact under test.
+// a seeded models folder shared by the run's test processes. Needs ANYACT_BIN, the anyact under
+// test.
 
 #include <unistd.h>
 
@@ -15,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "core/subprocess.h"
+#include "tests/support/shared_fixture.h"
 
 namespace anyact::testing {
 
@@ -33,25 +35,18 @@ inline int RunAnyact(const std::vector<std::string>& args, const std::string& lo
       .Wait(std::chrono::seconds(600));
 }
 
-// `anyact models init --seed 3` into a folder named after `prefix` and this process (ctest runs
-// each case as its own process, in parallel), made on the first call (from the test's main
-// thread) and removed when the process ends.
-inline std::string*& SeededModelsSlot() {
-  static std::string* dir = nullptr;
-  return dir;
-}
-inline const std::string& SeededModels(const std::string& prefix) {
-  std::string*& dir = SeededModelsSlot();
-  if (dir == nullptr) {
-    dir = new std::string(::testing::TempDir() + prefix + "_models_" + std::to_string(getpid()));
-    std::filesystem::remove_all(*dir);
-    auto init = core::Subprocess::Start({"/bin/sh", "-c", "exec \"$0\" \"$@\" 2>&1", ANYACT_BIN,
-                                         "models", "init", "--out", *dir, "--seed", "3"},
-                                        *dir + ".out");
-    EXPECT_EQ(init.Wait(std::chrono::seconds(120)), 0) << ReadFile(*dir + ".out");
-    std::atexit([] { std::filesystem::remove_all(*SeededModelsSlot()); });
-  }
-  return *dir;
+// `anyact models init --seed S`, made once per test run and shared (shared_fixture.h); the
+// tests serve it and never write into it.
+inline std::string SeededModels(int seed) {
+  const std::string dir =
+      SharedFixture("models_seed" + std::to_string(seed), [seed](const std::string& d) {
+        ASSERT_EQ(
+            RunAnyact({"models", "init", "--out", d + "/models", "--seed", std::to_string(seed)},
+                      d + "/init.log"),
+            0)
+            << ReadFile(d + "/init.log");
+      });
+  return dir + "/models";
 }
 
 }  // namespace anyact::testing

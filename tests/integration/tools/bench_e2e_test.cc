@@ -18,7 +18,7 @@ TEST(BenchE2eTest, OneRobotPerSettingGivesAMeasuredRowAndThePartsAlone) {
   std::filesystem::remove_all(out);
   const std::string log = out + ".log";
   ASSERT_EQ(RunAnyact({"bench",     "e2e",
-                       "--models",  SeededModels("bench_e2e"),
+                       "--models",  SeededModels(3),
                        "--robots",  "1",
                        "--dds",     "cyclonedds",
                        "mixed",     "--batching",

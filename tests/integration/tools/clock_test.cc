@@ -34,25 +34,25 @@ std::vector<std::string> Arm(const std::string& clock) {
           "--trials",     "2",
           "--max-steps",  "40",
           "--clock",      clock,
-          "--models",     testing::Models("clock_test", 1)};
+          "--models",     testing::SeededModels(1)};
 }
 
 std::vector<std::string> Nav(const std::string& clock) {
   return {"--embodiment", "planar_nav", "--nav",       "val_unseen",
           "--trials",     "3",          "--max-steps", "15",
-          "--clock",      clock,        "--models",    testing::Models("clock_test", 1)};
+          "--clock",      clock,        "--models",    testing::SeededModels(1)};
 }
 
 TEST(ClockTest, WallClockRobotsFinishTheirEpisodesWithFewHolds) {
   const uint32_t domain = testing::TestDomain(91);
   const std::string dir = TestDir("wall");
-  testing::LiveServer server(domain, testing::Models("clock_test", 1), dir + "/server.out");
+  testing::LiveServer server(domain, testing::SeededModels(1), dir + "/server.out");
   // A lock-step episode first: the server is up and its model warm before the clock runs.
   const std::vector<std::string> warm = {"--embodiment", "planar_nav",
                                          "--nav",        "val_unseen",
                                          "--tasks",      "0",
                                          "--max-steps",  "2",
-                                         "--models",     testing::Models("clock_test", 1)};
+                                         "--models",     testing::SeededModels(1)};
   ASSERT_EQ(testing::RunClient(domain, warm, dir + "/warm.out").code, 0);
   core::Subprocess arm = testing::StartClient(domain, Arm("wall"), dir + "/arm.out");
   // The navigation robot records its run: held steps must show up there, and replay.
@@ -121,13 +121,13 @@ TEST(ClockTest, SimClockRunsAreDeterministic) {
     runs[1].push_back(nav.episodes);
   };
   {
-    testing::LiveServer server(domain, testing::Models("clock_test", 1), dir + "/server1.out");
+    testing::LiveServer server(domain, testing::SeededModels(1), dir + "/server1.out");
     run_both("first");
     run_both("second");
   }
   // A fresh server: nothing of the earlier requests carries over.
   {
-    testing::LiveServer server(domain, testing::Models("clock_test", 1), dir + "/server2.out");
+    testing::LiveServer server(domain, testing::SeededModels(1), dir + "/server2.out");
     run_both("fresh");
   }
   for (const auto& robot : runs) {

@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 
 using anyact::testing::ReadFile;
 
-const std::string& Models() { return anyact::testing::SeededModels("eval_live"); }
+std::string Models() { return anyact::testing::SeededModels(3); }
 
 // A row of the per-episode table: | embodiment | suite | episode | task | trial | success |
 // steps | state hash | metrics |, keyed by embodiment and episode id.

@@ -36,7 +36,7 @@ using transport::Vendor;
 
 using anyact::testing::ReadFile;
 
-const std::string& Models() { return anyact::testing::SeededModels("faults_test"); }
+std::string Models() { return anyact::testing::SeededModels(3); }
 
 std::string CaseDir(const std::string& name) {
   const std::string d = ::testing::TempDir() + "faults_" + name + "_" + std::to_string(getpid());
@@ -322,16 +322,18 @@ TEST(FaultsTest, ClientKilledMidEpisodeOthersFinish) {
 TEST(FaultsTest, OneStepEpisodesBackToBackAllFinishOnFastDds) {
   const uint32_t domain = testing::TestDomain(75);
   const std::string dir = CaseDir("one_step");
-  Observer observer(Vendor::kFastDds, domain);
   auto server = StartServer("fastdds", domain, dir + "/server.log");
   auto nav = StartClient(
       "planar_nav", "fastdds", domain,
       {"--nav", "val_unseen", "--nav-scale", "0.01", "--trials", "12", "--max-steps", "1"},
       dir + "/nav.log");
-  EXPECT_TRUE(WaitUntil(120s, [&] { return observer.Ends(kNav) == 12; }))
-      << observer.Summary() << "\n"
-      << ReadFile(dir + "/nav.log") << ReadFile(dir + "/server.log");
-  EXPECT_EQ(nav.Wait(30s), 0) << ReadFile(dir + "/nav.log");
+  // The robot's own account: it exits when all are done, within a second of waiting for the
+  // server; an observer here could match it only after its last EpisodeEvent.
+  EXPECT_EQ(nav.Wait(120s), 0) << ReadFile(dir + "/nav.log") << ReadFile(dir + "/server.log");
+  const std::string log = ReadFile(dir + "/nav.log");
+  size_t ends = 0;
+  for (size_t at = 0; (at = log.find(" in 1 steps (", at)) != std::string::npos; ++at) ++ends;
+  EXPECT_EQ(ends, 12u) << log;
   EXPECT_FALSE(LogHas(dir + "/nav.log", "write failed")) << ReadFile(dir + "/nav.log");
   server.Signal(SIGTERM);
   EXPECT_EQ(server.Wait(30s), 0) << ReadFile(dir + "/server.log");

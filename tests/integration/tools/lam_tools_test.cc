@@ -16,6 +16,7 @@
 
 #include "core/subprocess.h"
 #include "learning/datasets/hdf5_dataset.h"
+#include "tests/support/shared_fixture.h"
 
 namespace anyact::tools {
 namespace {
@@ -35,11 +36,16 @@ class LamToolsTest : public ::testing::Test {
     dir_ = ::testing::TempDir() + "anyact_lam_tools_" + std::to_string(getpid());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    for (const char* e : {"arm7", "hand"}) {
-      ASSERT_EQ(Run({"datagen", "arm", "--embodiment", e, "--suite", "spatial", "--task", "0",
-                     "--demos", "2", "--size", "64", "--out", File(e)}),
-                0);
-    }
+    // The demos are made once per test run and copied: the cases label them in place.
+    const std::string demos = testing::SharedFixture("lam_tools_demos", [](const std::string& d) {
+      for (const char* e : {"arm7", "hand"}) {
+        ASSERT_EQ(Run({"datagen", "arm", "--embodiment", e, "--suite", "spatial", "--task", "0",
+                       "--demos", "2", "--size", "64", "--out", d + "/" + e + ".h5"}),
+                  0)
+            << Slurp(last_log_);
+      }
+    });
+    for (const char* e : {"arm7", "hand"}) fs::copy_file(demos + "/" + e + ".h5", File(e));
   }
   static std::string File(const std::string& embodiment) { return dir_ + "/" + embodiment + ".h5"; }
   // Runs anyact with args; stdout and stderr go to dir_/<n>.log.

@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 
 using anyact::testing::ReadFile;
 
-const std::string& Models() { return anyact::testing::SeededModels("launch_test"); }
+std::string Models() { return anyact::testing::SeededModels(3); }
 
 struct Case {
   const char* name;

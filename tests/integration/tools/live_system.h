@@ -1,8 +1,8 @@
 #pragma once
-// A live system for integration tests: a seeded models folder, a policy server process and
+// A live system for integration tests: a policy server process and
 // client processes on one isolated domain, and the client's per-episode table parsed back.
 //
-//   LiveServer server(domain, Models("record_test", 3));
+//   LiveServer server(domain, SeededModels(3), dir + "/server.out");
 //   ClientRun run = RunClient(domain, {"--embodiment", "arm7", ...}, dir + "/arm7");
 //   run.code == 0;  run.episodes[0].hash;
 
@@ -18,39 +18,11 @@
 #include <gtest/gtest.h>
 
 #include "core/subprocess.h"
+#include "tests/support/anyact_runs.h"
 
 namespace anyact::testing {
 
 using namespace std::chrono_literals;
-
-inline std::string ReadText(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-// `anyact models init --seed S` into a temporary folder named `name`, once per process; the
-// folder is the process's own, so test cases run in parallel (ctest -j) never share one.
-inline std::string Models(const std::string& name, int seed) {
-  const std::string dir = ::testing::TempDir() + name + "_models_" + std::to_string(::getpid());
-  // Removed when the process ends.
-  static struct Made {
-    std::vector<std::string> dirs;
-    ~Made() {
-      for (const std::string& d : dirs) std::filesystem::remove_all(d);
-    }
-  } made;
-  for (const std::string& d : made.dirs)
-    if (d == dir) return dir;
-  std::filesystem::remove_all(dir);
-  auto init = core::Subprocess::Start(
-      {ANYACT_BIN, "models", "init", "--out", dir, "--seed", std::to_string(seed)}, dir + ".out");
-  EXPECT_EQ(init.Wait(120s), 0) << ReadText(dir + ".out");
-  std::filesystem::remove(dir + ".out");
-  made.dirs.push_back(dir);
-  return dir;
-}
 
 // `anyact serve` on `domain`, stopped (SIGTERM, then killed) when this goes.
 class LiveServer {
@@ -126,7 +98,7 @@ inline ClientRun FinishClient(core::Subprocess* client, const std::string& out_p
                               core::Duration timeout = 240s) {
   ClientRun run;
   run.code = client->Wait(timeout);
-  run.out = ReadText(out_path);
+  run.out = ReadFile(out_path);
   run.episodes = ParseEpisodes(run.out);
   return run;
 }

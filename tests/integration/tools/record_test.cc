@@ -37,7 +37,7 @@ ClientRun Record(uint32_t domain, const std::string& file, int trials,
                                    "--tasks",      "3",
                                    "--trials",     std::to_string(trials),
                                    "--max-steps",  std::to_string(kMaxSteps),
-                                   "--models",     testing::Models("record_test", 3),
+                                   "--models",     testing::SeededModels(3),
                                    "--record",     file};
   args.insert(args.end(), extra.begin(), extra.end());
   return testing::RunClient(domain, args, file + ".out");
@@ -52,7 +52,7 @@ class RecordTest : public ::testing::Test {
            ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    server_ = std::make_unique<testing::LiveServer>(domain_, testing::Models("record_test", 3),
+    server_ = std::make_unique<testing::LiveServer>(domain_, testing::SeededModels(3),
                                                     dir_ + "/server.out");
   }
   uint32_t domain_ = 0;
@@ -151,7 +151,7 @@ TEST_F(RecordTest, AnExistingFileIsRefusedWithoutForceAndReplacedWithIt) {
   const ClientRun refused = Record(domain_, file, 1);
   EXPECT_EQ(refused.code, 2) << refused.out;
   EXPECT_NE(refused.out.find("give --force to replace it"), std::string::npos) << refused.out;
-  EXPECT_EQ(testing::ReadText(file), "not a dataset");
+  EXPECT_EQ(testing::ReadFile(file), "not a dataset");
   // --force replaces it: a readable dataset of this run's episodes only.
   const ClientRun forced = Record(domain_, file, 1, {"--force"});
   ASSERT_EQ(forced.code, 0) << forced.out;
@@ -174,7 +174,7 @@ TEST(RecordHoldsTest, ARobotWaitingForItsServerRecordsItsHoldsAndReplays) {
   const std::string dir = ::testing::TempDir() + "record_holds_test";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string models = testing::Models("record_test", 3);
+  const std::string models = testing::SeededModels(3);
   core::Subprocess client = testing::StartClient(
       domain,
       {"--embodiment", "planar_nav", "--nav", "val_unseen", "--trials", "2", "--max-steps", "15",

@@ -18,7 +18,7 @@ TEST(ServerWaitTest, ARobotStartedBeforeItsServerWaitsForItInsteadOfHolding) {
   const uint32_t domain = testing::TestDomain(79);
   const std::string dir = ::testing::TempDir() + "server_wait_test";
   std::filesystem::create_directories(dir);
-  const std::string models = testing::Models("server_wait_test", 3), log = dir + "/arm7.log";
+  const std::string models = testing::SeededModels(3), log = dir + "/arm7.log";
   // 60 steps at 20 Hz: a robot that does not wait holds all of them before the server is up.
   core::Subprocess client = testing::StartClient(
       domain,
@@ -28,9 +28,9 @@ TEST(ServerWaitTest, ARobotStartedBeforeItsServerWaitsForItInsteadOfHolding) {
   bool waiting = false;
   for (int i = 0; i < 300 && !waiting && client.Running(); ++i) {
     std::this_thread::sleep_for(100ms);
-    waiting = testing::ReadText(log).find("waiting for a policy server") != std::string::npos;
+    waiting = testing::ReadFile(log).find("waiting for a policy server") != std::string::npos;
   }
-  ASSERT_TRUE(waiting) << testing::ReadText(log);
+  ASSERT_TRUE(waiting) << testing::ReadFile(log);
   testing::ClientRun run;
   {
     testing::LiveServer server(domain, models, dir + "/server.log");

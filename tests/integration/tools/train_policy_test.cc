@@ -35,34 +35,40 @@ std::vector<std::string> EpisodeRows(const std::string& log) {
 
 class TrainPolicyTest : public ::testing::Test {
  protected:
-  // Demos, a toy LAM, labels and the feature cache: the state `train policy` starts from.
+  // Demos, a toy LAM, labels and the feature cache: the state `train policy` starts from, built
+  // once per test run (shared_fixture.h). The cases write only under their own dir_.
   static void SetUpTestSuite() {
     dir_ = ::testing::TempDir() + "anyact_train_policy_" + std::to_string(getpid());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    ASSERT_EQ(Run({"datagen", "arm", "--embodiment", "arm7", "--suite", "spatial", "--task", "0",
-                   "--demos", "3", "--size", "64", "--out", Data()}),
-              0)
-        << ReadFile(last_log_);
-    fs::copy_file(Data(), Unlabelled());
-    const std::vector<std::string> toy = {
-        "--data",      Data(), "--steps",  "4", "--batch", "4", "--backbone-steps", "2",
-        "--model-dim", "32",   "--blocks", "1", "--heads", "2", "--no-probe"};
-    std::vector<std::string> s1 = {"train", "lam", "--stage", "1", "--out", dir_ + "/s1"};
-    s1.insert(s1.end(), toy.begin(), toy.end());
-    ASSERT_EQ(Run(s1), 0) << ReadFile(last_log_);
-    std::vector<std::string> s2 = {"train", "lam",        "--stage", "2",
-                                   "--out", dir_ + "/s2", "--init",  dir_ + "/s1"};
-    s2.insert(s2.end(), toy.begin(), toy.end());
-    ASSERT_EQ(Run(s2), 0) << ReadFile(last_log_);
-    ASSERT_EQ(Run({"label", "--lam", dir_ + "/s2", "--data", Data()}), 0) << ReadFile(last_log_);
-    ASSERT_EQ(
-        Run({"features", "--backbone", dir_ + "/s2/backbone.pt", "--data", Data(), Unlabelled()}),
-        0)
-        << ReadFile(last_log_);
+    shared_ = testing::SharedFixture("train_policy", [](const std::string& d) {
+      shared_ = d;
+      ASSERT_EQ(Run({"datagen", "arm", "--embodiment", "arm7", "--suite", "spatial", "--task", "0",
+                     "--demos", "3", "--size", "64", "--out", Data()}),
+                0)
+          << ReadFile(last_log_);
+      fs::copy_file(Data(), Unlabelled());
+      const std::vector<std::string> toy = {
+          "--data",      Data(), "--steps",  "4", "--batch", "4", "--backbone-steps", "2",
+          "--model-dim", "32",   "--blocks", "1", "--heads", "2", "--no-probe"};
+      std::vector<std::string> s1 = {"train", "lam", "--stage", "1", "--out", Lam(1)};
+      s1.insert(s1.end(), toy.begin(), toy.end());
+      ASSERT_EQ(Run(s1), 0) << ReadFile(last_log_);
+      std::vector<std::string> s2 = {"train", "lam",  "--stage", "2",
+                                     "--out", Lam(2), "--init",  Lam(1)};
+      s2.insert(s2.end(), toy.begin(), toy.end());
+      ASSERT_EQ(Run(s2), 0) << ReadFile(last_log_);
+      ASSERT_EQ(Run({"label", "--lam", Lam(2), "--data", Data()}), 0) << ReadFile(last_log_);
+      ASSERT_EQ(
+          Run({"features", "--backbone", Lam(2) + "/backbone.pt", "--data", Data(), Unlabelled()}),
+          0)
+          << ReadFile(last_log_);
+    });
   }
-  static std::string Data() { return dir_ + "/arm7.h5"; }
-  static std::string Unlabelled() { return dir_ + "/arm7_unlabelled.h5"; }
+  // The shared inputs: labelled demos (with features), the same unlabelled, the LAM's stages.
+  static std::string Lam(int stage) { return shared_ + "/s" + std::to_string(stage); }
+  static std::string Data() { return shared_ + "/arm7.h5"; }
+  static std::string Unlabelled() { return shared_ + "/arm7_unlabelled.h5"; }
   static int Run(const std::vector<std::string>& args) {
     static int n = 0;
     last_log_ = dir_ + "/" + std::to_string(n++) + ".log";
@@ -76,14 +82,13 @@ class TrainPolicyTest : public ::testing::Test {
       a.push_back(s);
     return a;
   }
-  static std::string dir_, last_log_;
+  static std::string dir_, shared_, last_log_;
 };
-std::string TrainPolicyTest::dir_, TrainPolicyTest::last_log_;
+std::string TrainPolicyTest::dir_, TrainPolicyTest::shared_, TrainPolicyTest::last_log_;
 
 TEST_F(TrainPolicyTest, PolicyAndDecoderMakeAModelsFolderThatEvalOfflineRuns) {
   const std::string m = dir_ + "/models";
-  ASSERT_EQ(
-      Run(Loop({"train", "policy", "--lam", dir_ + "/s2", "--data", Data(), "--out", m}, "6")), 0)
+  ASSERT_EQ(Run(Loop({"train", "policy", "--lam", Lam(2), "--data", Data(), "--out", m}, "6")), 0)
       << ReadFile(last_log_);
   for (const char* f : {"policy.pt", "policy.yaml", "backbone.pt", "words.txt", "manifest.yaml",
                         "training/policy/losses.csv", "training/policy/losses.png"})
@@ -98,13 +103,11 @@ TEST_F(TrainPolicyTest, PolicyAndDecoderMakeAModelsFolderThatEvalOfflineRuns) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;
 
   // No silent overwrite; --resume continues from the last checkpoint.
-  EXPECT_NE(
-      Run(Loop({"train", "policy", "--lam", dir_ + "/s2", "--data", Data(), "--out", m}, "6")), 0);
+  EXPECT_NE(Run(Loop({"train", "policy", "--lam", Lam(2), "--data", Data(), "--out", m}, "6")), 0);
   EXPECT_NE(ReadFile(last_log_).find("--resume"), std::string::npos) << ReadFile(last_log_);
-  ASSERT_EQ(
-      Run(Loop({"train", "policy", "--lam", dir_ + "/s2", "--data", Data(), "--out", m, "--resume"},
-               "8")),
-      0)
+  ASSERT_EQ(Run(Loop({"train", "policy", "--lam", Lam(2), "--data", Data(), "--out", m, "--resume"},
+                     "8")),
+            0)
       << ReadFile(last_log_);
   EXPECT_NE(ReadFile(last_log_).find("from step 6 of 8"), std::string::npos) << ReadFile(last_log_);
 
@@ -159,7 +162,7 @@ TEST_F(TrainPolicyTest, PolicyAndDecoderMakeAModelsFolderThatEvalOfflineRuns) {
 
 TEST_F(TrainPolicyTest, DirectBcNeedsNoLabelsAndServesLikeAnyModelsFolder) {
   const std::string m = dir_ + "/bc";
-  ASSERT_EQ(Run(Loop({"train", "bc", "--embodiment", "arm7", "--backbone", dir_ + "/s2/backbone.pt",
+  ASSERT_EQ(Run(Loop({"train", "bc", "--embodiment", "arm7", "--backbone", Lam(2) + "/backbone.pt",
                       "--data", Unlabelled(), "--out", m},
                      "4")),
             0)
@@ -176,8 +179,7 @@ TEST_F(TrainPolicyTest, DirectBcNeedsNoLabelsAndServesLikeAnyModelsFolder) {
 // it was.
 TEST_F(TrainPolicyTest, JointFineTuningWritesANewFolderAndLeavesTheSourceAlone) {
   const std::string src = dir_ + "/joint_src", out = dir_ + "/joint";
-  ASSERT_EQ(
-      Run(Loop({"train", "policy", "--lam", dir_ + "/s2", "--data", Data(), "--out", src}, "3")), 0)
+  ASSERT_EQ(Run(Loop({"train", "policy", "--lam", Lam(2), "--data", Data(), "--out", src}, "3")), 0)
       << ReadFile(last_log_);
   ASSERT_EQ(
       Run(Loop({"train", "decoder", "--models", src, "--embodiment", "arm7", "--data", Data()},
@@ -229,9 +231,9 @@ TEST_F(TrainPolicyTest, JointFineTuningWritesANewFolderAndLeavesTheSourceAlone) 
 
 // --train-backbone: the backbone learns from frames (no cache needed) and the folder ships it.
 TEST_F(TrainPolicyTest, ATrainedBackboneShipsInTheModelsFolder) {
-  const std::string lam_backbone = ReadFile(dir_ + "/s2/backbone.pt");
+  const std::string lam_backbone = ReadFile(Lam(2) + "/backbone.pt");
   const std::string bc = dir_ + "/bc_trained";
-  ASSERT_EQ(Run(Loop({"train", "bc", "--embodiment", "arm7", "--backbone", dir_ + "/s2/backbone.pt",
+  ASSERT_EQ(Run(Loop({"train", "bc", "--embodiment", "arm7", "--backbone", Lam(2) + "/backbone.pt",
                       "--data", Unlabelled(), "--out", bc, "--train-backbone", "--shift", "4",
                       "--loss", "l2"},
                      "4")),
@@ -246,8 +248,8 @@ TEST_F(TrainPolicyTest, ATrainedBackboneShipsInTheModelsFolder) {
       << ReadFile(last_log_);
 
   const std::string m = dir_ + "/policy_trained";
-  const std::vector<std::string> policy = {"train", "policy", "--lam", dir_ + "/s2",      "--data",
-                                           Data(),  "--out",  m,       "--train-backbone"};
+  const std::vector<std::string> policy = {
+      "train", "policy", "--lam", Lam(2), "--data", Data(), "--out", m, "--train-backbone"};
   ASSERT_EQ(Run(Loop(policy, "3")), 0) << ReadFile(last_log_);
   const std::string after3 = ReadFile(m + "/backbone.pt");
   EXPECT_NE(after3, lam_backbone);
@@ -265,14 +267,14 @@ TEST_F(TrainPolicyTest, ATrainedBackboneShipsInTheModelsFolder) {
 }
 
 TEST_F(TrainPolicyTest, RefusesUnlabelledDataAndAnotherBackbonesFeatures) {
-  EXPECT_NE(Run(Loop({"train", "policy", "--lam", dir_ + "/s2", "--data", Unlabelled(), "--out",
+  EXPECT_NE(Run(Loop({"train", "policy", "--lam", Lam(2), "--data", Unlabelled(), "--out",
                       dir_ + "/unlabelled"},
                      "2")),
             0);
   EXPECT_NE(ReadFile(last_log_).find("anyact label"), std::string::npos) << ReadFile(last_log_);
   // A LAM folder whose backbone differs: the cache in the data is not its features.
   fs::create_directories(dir_ + "/other");
-  fs::copy_file(dir_ + "/s1/backbone.pt", dir_ + "/other/backbone.pt",
+  fs::copy_file(Lam(1) + "/backbone.pt", dir_ + "/other/backbone.pt",
                 fs::copy_options::overwrite_existing);
   std::ofstream(dir_ + "/other/backbone.pt", std::ios::app) << "x";
   EXPECT_NE(Run(Loop({"train", "policy", "--lam", dir_ + "/other", "--data", Data(), "--out",
