@@ -14,6 +14,8 @@ namespace {
 
 constexpr int kInstructionsPerPath = 3;
 constexpr uint64_t kTrainHouses = 61, kUnseenHouses = 11;
+// Ids of one split are id_base + 1.. and stay below the next split's base even at scale 1.
+constexpr uint64_t kSplitIdStride = 1000000;
 
 Vec2 FreePoint(const House& h, std::mt19937_64& rng) {
   for (;;) {
@@ -33,9 +35,10 @@ std::vector<SplitSpec> DefaultSplits(double scale) {
   std::vector<uint64_t> train, unseen;
   for (uint64_t i = 0; i < kTrainHouses; ++i) train.push_back(1000 + i);
   for (uint64_t i = 0; i < kUnseenHouses; ++i) unseen.push_back(5000 + i);
-  return {{"train", count(10819), 11, train},
-          {"val_seen", count(778), 22, train},
-          {"val_unseen", count(1839), 33, unseen}};
+  // As in R2R, an episode or trajectory id names one split's episode only.
+  return {{"train", count(10819), 11, train, 5.0, 25.0, 0},
+          {"val_seen", count(778), 22, train, 5.0, 25.0, kSplitIdStride},
+          {"val_unseen", count(1839), 33, unseen, 5.0, 25.0, 2 * kSplitIdStride}};
 }
 
 Split GenerateSplit(const SplitSpec& spec, const std::function<void(int, int)>& progress) {
@@ -45,7 +48,7 @@ Split GenerateSplit(const SplitSpec& spec, const std::function<void(int, int)>& 
   std::vector<std::unique_ptr<House>> houses;
   for (uint64_t seed : spec.houses) houses.push_back(std::make_unique<House>(seed));
   const int wanted = (spec.episodes + kInstructionsPerPath - 1) / kInstructionsPerPath;
-  uint64_t next_episode = 1;
+  uint64_t next_episode = spec.id_base + 1;
   while (split.paths < wanted) {
     const size_t hi = std::uniform_int_distribution<size_t>(0, houses.size() - 1)(rng);
     House& house = *houses[hi];
@@ -62,7 +65,7 @@ Split GenerateSplit(const SplitSpec& spec, const std::function<void(int, int)>& 
       continue;
     }
     const std::vector<Vec2> path = GeodesicField(house.expert_graph, goal).PathFrom(start);
-    const uint64_t trajectory = static_cast<uint64_t>(++split.paths);
+    const uint64_t trajectory = spec.id_base + static_cast<uint64_t>(++split.paths);
     const std::vector<std::string> instructions =
         GenerateInstructions(house.plan, path, yaw, rng(), {kInstructionsPerPath});
     GroundTruth gt;

@@ -39,6 +39,7 @@ struct SplitSpec {
   std::vector<uint64_t> houses;  // house seeds
   double min_distance = 5.0;     // metres of geodesic start-goal distance, as R2R's paths
   double max_distance = 25.0;
+  uint64_t id_base = 0;  // episode and trajectory ids are id_base + 1.., apart across splits
 };
 
 struct Split {

@@ -406,11 +406,17 @@ TEST(FaultsTest, StaleAndForeignRepliesAreNeverExecuted) {
   };
   auto chunks_reader = p.CreateReader<msg::ActionChunk>(transport::kActionChunkTopic,
                                                         transport::SensorQos(), std::move(co));
-  auto server = StartServer("cyclonedds", domain, dir + "/server.log");
+  // The robot first: it waits for a server, and this process's readers and writer match it
+  // meanwhile, so that they see (and answer) its first request on.
   auto arm = StartClient("arm7", "fastdds", domain,
                          {"--suite", "spatial", "--tasks", "0", "--trials", "2", "--max-steps",
                           "40", "--clock", "sim"},
                          dir + "/arm7.log");
+  ASSERT_TRUE(WaitUntil(60s, [&] {
+    return requests_reader->Stats().matched_writers > 0 &&
+           chunks_reader->Stats().matched_writers > 0 && inject->MatchedReaders() > 0;
+  })) << ReadFile(dir + "/arm7.log");
+  auto server = StartServer("cyclonedds", domain, dir + "/server.log");
   EXPECT_TRUE(WaitUntil(150s, [&] { return observer.Ends(kArm7) == 2; }))
       << observer.Summary() << "\n"
       << ReadFile(dir + "/arm7.log") << ReadFile(dir + "/server.log");

@@ -57,6 +57,23 @@ TEST(EpisodesTest, UnseenHousesAreNeverTrainingHouses) {
   for (uint64_t h : seen) EXPECT_EQ(train_spec.count(h), 1u) << "val_seen house " << h;
 }
 
+// As in R2R, an id names one episode (one trajectory) of one split: never reused by another.
+TEST(EpisodesTest, EpisodeAndTrajectoryIdsAreUniqueAcrossSplits) {
+  std::set<uint64_t> episodes, trajectories;
+  size_t count = 0;
+  for (const std::string& name : {"train", "val_seen", "val_unseen"}) {
+    std::set<uint64_t> mine;
+    for (const Episode& e : GenerateSplit(Small(name)).episodes) {
+      ++count;
+      EXPECT_TRUE(episodes.insert(e.episode_id).second) << name << " episode " << e.episode_id;
+      mine.insert(e.trajectory_id);
+    }
+    for (uint64_t t : mine)
+      EXPECT_TRUE(trajectories.insert(t).second) << name << " trajectory " << t;
+  }
+  EXPECT_GT(count, 30u);
+}
+
 TEST(EpisodesTest, EveryEpisodeHasThreeInstructionsAndAnExpertThatStopsAtTheGoal) {
   const Split s = GenerateSplit(Small("val_unseen"));
   ASSERT_EQ(s.episodes.size(), static_cast<size_t>(Small("val_unseen").episodes));
