@@ -5,8 +5,11 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <string>
+#include <vector>
 
 #include "core/error.h"
+#include "sim_clients/mujoco_arm/predicates.h"
 
 namespace anyact::sim::arm {
 namespace {
@@ -53,6 +56,40 @@ void AddSpheres(mjvScene* scene, const std::vector<VisualSphere>& spheres) {
   }
 }
 
+// A stove's burner (the geom `<stove>_burner`) and its knob (the joint `<stove>_knob`).
+struct Burner {
+  int geom, knob;
+};
+
+std::vector<Burner> FindBurners(const mjModel* m) {
+  std::vector<Burner> burners;
+  const std::string end = "_burner";
+  for (int g = 0; g < m->ngeom; ++g) {
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    const std::string n = name ? name : "";
+    if (n.size() <= end.size() || n.compare(n.size() - end.size(), end.size(), end) != 0) continue;
+    const std::string knob = n.substr(0, n.size() - end.size()) + "_knob";
+    const int j = mj_name2id(m, mjOBJ_JOINT, knob.c_str());
+    if (j >= 0) burners.push_back({g, j});
+  }
+  return burners;
+}
+
+// A burner glows orange while its knob is on (LIBERO's stove shows its flame), so the camera
+// tells an on stove from an off one.
+void Glow(const mjModel* m, const mjData* d, const std::vector<Burner>& burners, mjvScene* scene) {
+  for (const Burner& b : burners) {
+    if (!IsTurnedOn(m, d, b.knob)) continue;
+    for (int i = 0; i < scene->ngeom; ++i) {
+      mjvGeom& g = scene->geoms[i];
+      if (g.objtype != mjOBJ_GEOM || g.objid != b.geom) continue;
+      const float glow[4] = {1.0f, 0.3f, 0.02f, 1.0f};
+      std::memcpy(g.rgba, glow, sizeof glow);
+      g.emission = 0.5f;
+    }
+  }
+}
+
 }  // namespace
 
 struct OffscreenRenderer::State {
@@ -62,6 +99,7 @@ struct OffscreenRenderer::State {
   mjrContext context;
   mjvOption option;
   mjvCamera camera;
+  std::vector<Burner> burners;  // of the model this renderer was made for
 };
 
 OffscreenRenderer::OffscreenRenderer(const mjModel* model, const RenderParams& params)
@@ -84,6 +122,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const RenderParams& p
   mjr_defaultContext(&s.context);
   mjr_makeContext(model, &s.context, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &s.context);
+  s.burners = FindBurners(model);
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
@@ -106,6 +145,7 @@ void OffscreenRenderer::Render(const mjModel* model, mjData* data, const std::st
   s.camera.type = mjCAMERA_FIXED;
   s.camera.fixedcamid = cam;
   mjv_updateScene(model, data, &s.option, nullptr, &s.camera, mjCAT_ALL, &s.scene);
+  Glow(model, data, s.burners, &s.scene);
   Displace(&s.scene, offset);
   AddSpheres(&s.scene, extra);
   s.scene.flags[mjRND_SHADOW] = params_.shadows;

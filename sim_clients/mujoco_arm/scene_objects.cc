@@ -107,8 +107,10 @@ std::string Cabinet(const SceneObject& o) {
 }
 
 std::string Stove(const SceneObject& o) {
+  // The burner glows when the knob is on (offscreen_renderer.cc finds it by its name).
   std::string g = Box(0, 0, 0.015, 0.1, 0.12, 0.015, "0.15 0.15 0.15 1") +
-                  Box(0.01, 0, 0.032, 0.06, 0.06, 0.002, "0.6 0.1 0.1 1");
+                  Box(0.01, 0, 0.032, 0.06, 0.06, 0.002, "0.6 0.1 0.1 1",
+                      fmt::format(R"(name="{}_burner")", o.name));
   g += Site(o.name + "_cook_region", 0.01, 0, 0.034 - 0.01, 0.07, 0.07, 0.01);
   // The knob at the front edge; its lever points at the robot and turns on towards -y.
   g += fmt::format(

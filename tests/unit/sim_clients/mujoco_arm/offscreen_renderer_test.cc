@@ -15,8 +15,10 @@
 #include "core/error.h"
 
 #include "sim_clients/mujoco_arm/arm_robot.h"
+#include "sim_clients/mujoco_arm/arm_scene.h"
 #include "sim_clients/mujoco_arm/mujoco_model.h"
 #include "sim_clients/mujoco_arm/offscreen_renderer.h"
+#include "sim_clients/mujoco_arm/suites.h"
 
 namespace anyact::sim::arm {
 namespace {
@@ -133,6 +135,39 @@ std::array<double, 3> GreenBlob(const std::vector<uint8_t>& rgb, int width) {
     }
   }
   return {n > 0 ? sx / n : -1, n > 0 ? sy / n : -1, n};
+}
+
+// Glowing orange pixels: red high, green middling, blue low.
+int OrangePixels(const std::vector<uint8_t>& rgb) {
+  int n = 0;
+  for (size_t i = 0; i + 2 < rgb.size(); i += 3)
+    n += rgb[i] > 200 && rgb[i + 1] > 60 && rgb[i + 1] < 170 && rgb[i + 2] < 80;
+  return n;
+}
+
+// The camera tells an on stove from an off one: the burner glows while the knob is on, and
+// turning it off again gives the off frame back.
+TEST(OffscreenRendererTest, AStoveThatIsOnGlows) {
+  int task = -1;
+  for (size_t t = 0; t < Suite("goal").size(); ++t)
+    if (Suite("goal")[t].name == "turn_on_the_stove") task = static_cast<int>(t);
+  ASSERT_GE(task, 0);
+  ArmScene scene(ArmDesignByName("arm7"), Task("goal", task));
+  scene.Reset(0);
+  ArmRobot& robot = scene.robot();
+  OffscreenRenderer renderer(robot.model(), {128, 128, false});
+  std::vector<uint8_t> off, on, off_again;
+  renderer.Render(robot.model(), robot.data(), "agentview", &off);
+  const int knob = robot.model()->jnt_qposadr[scene.Joint("flat_stove_1_knob")];
+  robot.data()->qpos[knob] = 1.0;
+  mj_forward(robot.model(), robot.data());
+  renderer.Render(robot.model(), robot.data(), "agentview", &on);
+  robot.data()->qpos[knob] = 0.0;
+  mj_forward(robot.model(), robot.data());
+  renderer.Render(robot.model(), robot.data(), "agentview", &off_again);
+  EXPECT_LT(OrangePixels(off), 5);
+  EXPECT_GT(OrangePixels(on), 30) << "the burner is not glowing, or not in view";
+  EXPECT_EQ(off_again, off);
 }
 
 TEST(OffscreenRendererTest, DistractorsAreDrawnWhereTheyAreAndLeaveNoTrace) {
