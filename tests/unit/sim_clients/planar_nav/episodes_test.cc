@@ -61,7 +61,7 @@ TEST(EpisodesTest, UnseenHousesAreNeverTrainingHouses) {
 TEST(EpisodesTest, EpisodeAndTrajectoryIdsAreUniqueAcrossSplits) {
   std::set<uint64_t> episodes, trajectories;
   size_t count = 0;
-  for (const std::string& name : {"train", "val_seen", "val_unseen"}) {
+  for (const char* name : {"train", "val_seen", "val_unseen"}) {
     std::set<uint64_t> mine;
     for (const Episode& e : GenerateSplit(Small(name)).episodes) {
       ++count;
