@@ -61,7 +61,7 @@ int Run(const FeaturesOptions& o) {
       const DatasetReader reader = DatasetReader::Open(file);
       core::Progress progress("features " + file, reader.size());
       for (int i = 0; i < reader.size(); ++i) {
-        const Demo head = reader.Read(i, {.frames = false, .features = true});
+        const Demo head = reader.Read(i, {.frames = false, .features = true, .low_dim = false});
         steps += head.num_steps;
         if (head.features.num_patches > 0 && head.features.backbone != id && !o.force) {
           throw core::ConfigError(

@@ -56,11 +56,13 @@ int Run(const LabelOptions& o) {
       core::Progress progress("label " + file, reader.size());
       for (int i = 0; i < reader.size(); ++i) {
         // Frames are decoded only when the demo has no cache of the LAM backbone's features.
-        Demo demo = reader.Read(i, {.frames = false, .features = true, .actions = false});
+        Demo demo =
+            reader.Read(i, {.frames = false, .features = true, .actions = false, .low_dim = false});
         if (labeler.UsesCache(demo))
           ++cached;
         else
-          demo = reader.Read(i, {.frames = true, .features = false, .actions = false});
+          demo = reader.Read(
+              i, {.frames = true, .features = false, .actions = false, .low_dim = false});
         labels.push_back(labeler.Label(demo, o.batch));
         stats[{file, demo.embodiment}].Add(labels.back());
         progress.Update(i + 1);

@@ -43,12 +43,9 @@ int DatasetRank(hid_t loc, const std::string& name, const std::string& where) {
 }
 
 // obs/ names the layout gives other meanings; a low-dimensional key may not take them.
-bool EndsWith(const std::string& name, const std::string& end) {
-  return name.size() >= end.size() && name.compare(name.size() - end.size(), end.size(), end) == 0;
-}
 bool IsLowDimKey(const std::string& name) {
-  return name != "proprio" && name != "features" && !EndsWith(name, "_rgb") &&
-         !EndsWith(name, "_depth");
+  return name != "proprio" && name != "features" && !name.ends_with("_rgb") &&
+         !name.ends_with("_depth");
 }
 
 // "frames has 100 bytes, num_steps 2 x 16 x 12 x 3 = 1152 expected" when the count is wrong.
@@ -380,7 +377,8 @@ Demo DatasetReader::Read(int index, const ReadParts& parts) const {
   const auto proprio =
       ReadArray(obs.get(), "proprio", 2, *steps, H5T_NATIVE_FLOAT, false, at, &d.proprio);
   if (!proprio.empty()) d.proprio_dim = static_cast<int>(proprio[1]);
-  for (const std::string& key : ListNames(obs.get(), at)) {
+  for (const std::string& key :
+       parts.low_dim ? ListNames(obs.get(), at) : std::vector<std::string>{}) {
     // A foreign file's other obs (object states, depth images) are not low-dimensional series.
     if (!IsLowDimKey(key) || DatasetRank(obs.get(), key, at) != 2) continue;
     LowDimSeries series;

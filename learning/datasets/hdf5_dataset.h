@@ -64,7 +64,8 @@ struct Demo {
   std::vector<float> actions;                     // T x action_dim
   std::map<std::string, std::string> attributes;  // extra metadata (episode id, house, ...)
   // Named state series under obs/ (arms: ee_pos, ee_ori as a quaternion, gripper_states,
-  // joint_states, as LIBERO stores them); a key may not be proprio, features or end in _rgb.
+  // joint_states, as LIBERO stores them); a key may not be proprio or features, nor end in _rgb
+  // or _depth.
   std::map<std::string, LowDimSeries> low_dim;
   LatentLabels latent;     // written when latent.num_tokens > 0
   PatchFeatures features;  // read with ReadParts::features; written by WriteFeatures only
@@ -124,6 +125,7 @@ class DatasetReader {
     bool frames = true;
     bool features = false;  // Demo::features stays empty (P = 0) when the demo has none
     bool actions = true;    // false: Demo::actions stays empty (labelling never reads them)
+    bool low_dim = true;    // false: Demo::low_dim stays empty (training never reads it)
   };
   Demo Read(int index, const ReadParts& parts) const;
   std::map<std::string, std::string> attributes() const;  // file-level

@@ -36,7 +36,7 @@ StepData StepData::Load(const std::vector<std::string>& files, const StepDataOpt
   for (size_t f = 0; f < files.size(); ++f) {
     const DatasetReader reader = DatasetReader::Open(files[f]);
     for (int i = 0; i < reader.size(); ++i) {
-      const Demo d = reader.Read(i, {.frames = false, .features = false});
+      const Demo d = reader.Read(i, {.frames = false, .features = false, .low_dim = false});
       if (!o.embodiment.empty() && d.embodiment != o.embodiment) continue;
       by_embodiment[d.embodiment].push_back({f, i});
       ++total;
@@ -74,7 +74,8 @@ StepData StepData::Load(const std::vector<std::string>& files, const StepDataOpt
     if (pick.file != open_file)
       reader.emplace(DatasetReader::Open(files[pick.file])), open_file = pick.file;
     const bool use_frames = o.frame_size > 0;
-    const Demo d = reader->Read(pick.index, {.frames = use_frames, .features = !use_frames});
+    const Demo d =
+        reader->Read(pick.index, {.frames = use_frames, .features = !use_frames, .low_dim = false});
     const std::string where = files[pick.file] + ": demo " + std::to_string(pick.index);
     const int64_t t = d.num_steps;
     if (t == 0) continue;

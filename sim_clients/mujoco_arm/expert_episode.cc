@@ -109,7 +109,7 @@ learning::Demo ReplayAndRecord(ArmScene* scene, int index, const std::vector<Act
     const std::vector<float> proprio = robot.Proprio();
     d.proprio.insert(d.proprio.end(), proprio.begin(), proprio.end());
     std::map<std::string, std::vector<float>> state = robot.LowDimState();
-    if (i > 0) KeepQuaternionSide(previous_ori, &state["ee_ori"]);
+    KeepQuaternionSide(previous_ori, &state["ee_ori"]);  // nothing to follow at the first step
     previous_ori = state["ee_ori"];
     for (auto& [key, values] : state) {
       learning::LowDimSeries& series = d.low_dim[key];

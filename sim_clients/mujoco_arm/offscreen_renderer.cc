@@ -67,7 +67,7 @@ std::vector<Burner> FindBurners(const mjModel* m) {
   for (int g = 0; g < m->ngeom; ++g) {
     const char* name = mj_id2name(m, mjOBJ_GEOM, g);
     const std::string n = name ? name : "";
-    if (n.size() <= end.size() || n.compare(n.size() - end.size(), end.size(), end) != 0) continue;
+    if (n.size() <= end.size() || !n.ends_with(end)) continue;
     const std::string knob = n.substr(0, n.size() - end.size()) + "_knob";
     const int j = mj_name2id(m, mjOBJ_JOINT, knob.c_str());
     if (j >= 0) burners.push_back({g, j});

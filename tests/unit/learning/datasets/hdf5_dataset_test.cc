@@ -130,6 +130,9 @@ TEST(Hdf5DatasetTest, RoundTripsThreeDemosFieldExact) {
     SCOPED_TRACE("demo " + std::to_string(i));
     ExpectSameDemo(expected[i], reader.Read(i));
   }
+  // Training reads skip the state series; demo 2 has two.
+  EXPECT_EQ(reader.Read(2).low_dim.size(), 2u);
+  EXPECT_TRUE(reader.Read(2, {.low_dim = false}).low_dim.empty());
 }
 
 TEST(Hdf5DatasetTest, WritesTheRobomimicLayout) {
