@@ -113,6 +113,7 @@ anyact_test(mujoco_arm_unit_test
           unit/sim_clients/mujoco_arm/expert_episode_test.cc
           unit/sim_clients/mujoco_arm/perturbation_test.cc
           unit/sim_clients/mujoco_arm/embodiment_spec_test.cc
+          unit/sim_clients/mujoco_arm/arm_designs_test.cc
   LIBS anyact_mujoco_arm yaml-cpp
   LABELS unit)
 target_compile_definitions(mujoco_arm_unit_test PRIVATE ANYACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -80,7 +80,7 @@ ArmDesign Arm6() {
               Hinge('z', {0, 0, 0.06}, -2.9, 2.9, "")};
   d.home_seed = {0.0, 0.2, 1.9, 0.0, 1.0, 0.0};
   d.camera = "leftview";
-  d.camera_xml = LookAtCamera("leftview", {-0.25, 0.8, 0.8}, {-0.05, -0.05, 0.0}, 55);
+  d.camera_xml = LookAtCamera("leftview", {-0.5, 0.8, 1.05}, {0.0, -0.02, 0.05}, 42);
   d.control_rate_hz = 10;
   d.action_space = ActionSpace::kDeltaPositionYaw;
   d.position_scale = 0.06;

@@ -138,6 +138,27 @@ OffscreenRenderer::~OffscreenRenderer() {
 void OffscreenRenderer::Render(const mjModel* model, mjData* data, const std::string& camera,
                                std::vector<uint8_t>* rgb, const CameraOffset& offset,
                                const std::vector<VisualSphere>& extra) {
+  Draw(model, data, camera, offset, extra, /*segment=*/false, rgb);
+}
+
+void OffscreenRenderer::RenderGeomIds(const mjModel* model, mjData* data, const std::string& camera,
+                                      std::vector<int>* ids) {
+  std::vector<uint8_t> rgb;
+  Draw(model, data, camera, {}, {}, /*segment=*/true, &rgb);
+  const mjvScene& scene = state_->scene;
+  ids->assign(rgb.size() / 3, -1);
+  for (size_t i = 0; i < ids->size(); ++i) {
+    // MuJoCo paints each scene geom in the colour segid + 1; 0 is the background.
+    const int seg = rgb[3 * i] | (rgb[3 * i + 1] << 8) | (rgb[3 * i + 2] << 16);
+    if (seg == 0 || seg > scene.ngeom) continue;
+    const mjvGeom& g = scene.geoms[seg - 1];
+    if (g.objtype == mjOBJ_GEOM) (*ids)[i] = g.objid;
+  }
+}
+
+void OffscreenRenderer::Draw(const mjModel* model, mjData* data, const std::string& camera,
+                             const CameraOffset& offset, const std::vector<VisualSphere>& extra,
+                             bool segment, std::vector<uint8_t>* rgb) {
   State& s = *state_;
   OSMesaMakeCurrent(s.gl, s.buffer.data(), GL_UNSIGNED_BYTE, params_.width, params_.height);
   const int cam = mj_name2id(model, mjOBJ_CAMERA, camera.c_str());
@@ -148,7 +169,9 @@ void OffscreenRenderer::Render(const mjModel* model, mjData* data, const std::st
   Glow(model, data, s.burners, &s.scene);
   Displace(&s.scene, offset);
   AddSpheres(&s.scene, extra);
-  s.scene.flags[mjRND_SHADOW] = params_.shadows;
+  s.scene.flags[mjRND_SHADOW] = params_.shadows && !segment;
+  s.scene.flags[mjRND_SEGMENT] = segment;
+  s.scene.flags[mjRND_IDCOLOR] = segment;
   const mjrRect viewport = {0, 0, params_.width, params_.height};
   mjr_render(viewport, &s.scene, &s.context);
   const size_t row = static_cast<size_t>(params_.width) * 3;

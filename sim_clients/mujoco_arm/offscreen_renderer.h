@@ -35,10 +35,17 @@ class OffscreenRenderer {
   void Render(const mjModel* model, mjData* data, const std::string& camera,
               std::vector<uint8_t>* rgb, const CameraOffset& offset = {},
               const std::vector<VisualSphere>& extra = {});
+  // Per pixel (top row first), the id of the model geom seen there; -1 for the background and
+  // for drawn-only decorations. For tests of what a camera shows.
+  void RenderGeomIds(const mjModel* model, mjData* data, const std::string& camera,
+                     std::vector<int>* ids);
   int width() const { return params_.width; }
   int height() const { return params_.height; }
 
  private:
+  void Draw(const mjModel* model, mjData* data, const std::string& camera,
+            const CameraOffset& offset, const std::vector<VisualSphere>& extra, bool segment,
+            std::vector<uint8_t>* rgb);
   struct State;
   std::unique_ptr<State> state_;
   RenderParams params_;

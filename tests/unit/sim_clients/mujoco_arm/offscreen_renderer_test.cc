@@ -45,6 +45,43 @@ TEST(OffscreenRendererTest, AgentviewSeesTheTableAndARedCube) {
   EXPECT_THROW(renderer.Render(m, d, "nosuch", &rgb), std::exception);
 }
 
+// The geom-id view names the cube's geom where the colour view shows red, and nothing elsewhere.
+TEST(OffscreenRendererTest, GeomIdsNameTheGeomSeenAtEachPixel) {
+  ArmRobot robot(
+      ArmDesignByName("arm7"),
+      "<body pos='0.05 0.1 0.03'><freejoint/>"
+      "<geom name='cube' type='box' size='0.03 0.03 0.03' rgba='0.9 0.1 0.1 1'/></body>");
+  const mjModel* m = robot.model();
+  mjData* d = robot.data();
+  OffscreenRenderer renderer(m, {128, 128, false});
+  std::vector<uint8_t> rgb;
+  std::vector<int> ids;
+  renderer.Render(m, d, "agentview", &rgb);
+  renderer.RenderGeomIds(m, d, "agentview", &ids);
+  ASSERT_EQ(ids.size(), 128u * 128);
+  const int cube = mj_name2id(m, mjOBJ_GEOM, "cube");
+  int red = 0, reddish = 0, cube_px = 0, both = 0, background = 0;
+  for (size_t i = 0; i < ids.size(); ++i) {
+    const uint8_t* p = &rgb[3 * i];
+    const bool is_red = p[0] > 120 && p[1] < 60 && p[2] < 60;
+    red += is_red;
+    cube_px += ids[i] == cube;
+    both += is_red && ids[i] == cube;
+    reddish += ids[i] == cube && p[0] > p[1] + 30 && p[0] > p[2] + 30;  // its shaded sides too
+    background += ids[i] == -1;
+    ASSERT_GE(ids[i], -1);
+    ASSERT_LT(ids[i], m->ngeom);
+  }
+  EXPECT_GT(cube_px, 10);
+  EXPECT_GE(both, red * 9 / 10) << "red pixels that are not the cube";
+  EXPECT_GE(reddish, cube_px * 9 / 10) << "cube pixels that are not red";
+  EXPECT_GT(background, 0) << "the dark background behind the table";
+  // The colour view afterwards is the colour view again, not the segmentation's.
+  std::vector<uint8_t> again;
+  renderer.Render(m, d, "agentview", &again);
+  EXPECT_EQ(again, rgb);
+}
+
 // A renderer made while another exists, which is then destroyed, still draws (the datagen
 // worker's order when the task changes; 93% of a dataset's frames were black before the fix).
 TEST(OffscreenRendererTest, ARendererOutlivingAnEarlierOneStillDraws) {
