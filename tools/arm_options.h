@@ -6,10 +6,12 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
 #include "core/error.h"
 #include "sim_clients/mujoco_arm/distractors.h"
+#include "sim_clients/mujoco_arm/scene_xml.h"
 
 namespace anyact::tools {
 
@@ -60,9 +62,10 @@ inline void AddFrameMotionOptions(CLI::App* sub, FrameMotionOptions* o) {
 }
 
 inline void CheckImageSize(int size, const char* verb) {
-  if (size < 16 || size > 224) {
-    throw core::ConfigError(verb, "--size", std::to_string(size),
-                            "must be in 16..224 (the models' offscreen buffer)");
+  if (size < 16 || size > sim::arm::kMaxImageSize) {
+    throw core::ConfigError(
+        verb, "--size", std::to_string(size),
+        fmt::format("must be in 16..{} (the scenes' offscreen buffer)", sim::arm::kMaxImageSize));
   }
 }
 

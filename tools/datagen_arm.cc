@@ -36,6 +36,7 @@ struct DatagenArmOptions {
   std::string out;
   int size = 128;
   bool shadows = false;
+  bool wrist = false;  // also the hand's camera, as obs/wristview_rgb
   FrameMotionOptions motion;
 };
 
@@ -66,6 +67,7 @@ Settings SettingsOf(const DatagenArmOptions& o) {
           {"demo-states", "from " + std::to_string(arm::kDemoStateBase)},
           {"size", std::to_string(o.size)},
           {"shadows", o.shadows ? "true" : "false"},
+          {"wrist", o.wrist ? "true" : "false"},
           {"variation", std::to_string(o.jobs.variation)},
           {"perturb", std::to_string(o.jobs.perturb)},
           {"perturb-size", std::to_string(o.jobs.perturb_size)},
@@ -121,7 +123,7 @@ int RunWorker(const DatagenArmOptions& o, int k) {
       const size_t expert_steps = r.actions.size();
       arm::DropNoOps(&r.actions, &r.labels);
       demo = arm::ReplayAndRecord(scene.get(), j.init, r.actions, renderer.get(), camera,
-                                  distractors, r.labels);
+                                  distractors, r.labels, o.wrist);
       demo.attributes["expert_steps"] = std::to_string(expert_steps);
     }
     if (r.success && demo.success) {
@@ -245,6 +247,8 @@ void RegisterDatagenArm(CLI::App* datagen) {
   sub->add_option("--size", o->size, "camera image size in pixels")->capture_default_str();
   sub->add_flag("--shadows,!--no-shadows", o->shadows,
                 "render with shadows (about 2.5x the cost) or not (default)");
+  sub->add_flag("--wrist", o->wrist,
+                "also record the camera on the hand (obs/wristview_rgb, LIBERO's eye-in-hand)");
   AddFrameMotionOptions(sub, &o->motion);
   SetAction(sub, [o] { return Run(*o); });
 }

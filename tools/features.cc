@@ -71,7 +71,7 @@ int Run(const FeaturesOptions& o) {
         if (head.features.backbone == id) {
           ++kept;
         } else {
-          const Demo d = reader.Read(i);
+          const Demo d = reader.Read(i, {.low_dim = false, .views = false});
           if (d.height == 0)
             throw core::ConfigError(file, "demo " + std::to_string(i), "no frames",
                                     "features are computed from the frames");

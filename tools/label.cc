@@ -61,8 +61,11 @@ int Run(const LabelOptions& o) {
         if (labeler.UsesCache(demo))
           ++cached;
         else
-          demo = reader.Read(
-              i, {.frames = true, .features = false, .actions = false, .low_dim = false});
+          demo = reader.Read(i, {.frames = true,
+                                 .features = false,
+                                 .actions = false,
+                                 .low_dim = false,
+                                 .views = false});
         labels.push_back(labeler.Label(demo, o.batch));
         stats[{file, demo.embodiment}].Add(labels.back());
         progress.Update(i + 1);

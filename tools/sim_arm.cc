@@ -31,6 +31,7 @@ struct SimArmOptions {
   bool all_suites = false;    // the task's initial state in every suite, side by side
   FrameMotionOptions motion;  // drawn into the rollout's frames
   uint64_t seed = 1;          // of the motion's draws
+  bool wrist = false;         // through the hand's camera instead of the embodiment's
 };
 
 cv::Mat ToBgr(const std::vector<uint8_t>& rgb, int size) {
@@ -44,6 +45,7 @@ int Run(const SimArmOptions& o) {
   CheckImageSize(o.size, "sim arm");
   CheckOutputFile("sim arm", "--render", o.render, {".png", ".mp4"});
   const arm::ArmDesign& design = arm::ArmDesignByName(o.task.embodiment);
+  const std::string view = o.wrist ? arm::kWristCamera : design.camera;
   if (o.all_suites) {
     std::vector<cv::Mat> views;
     std::vector<uint8_t> rgb;
@@ -52,7 +54,7 @@ int Run(const SimArmOptions& o) {
       arm::OffscreenRenderer renderer(scene.robot().model(), {o.size, o.size, o.shadows});
       scene.Reset(o.init);
       for (int i = 0; i < arm::kSettleSteps; ++i) (void)scene.robot().Step(scene.robot().NoOp());
-      renderer.Render(scene.robot().model(), scene.robot().data(), design.camera, &rgb);
+      renderer.Render(scene.robot().model(), scene.robot().data(), view, &rgb);
       views.push_back(ToBgr(rgb, o.size));
     }
     cv::Mat row;
@@ -75,7 +77,7 @@ int Run(const SimArmOptions& o) {
   if (!video && o.sheet == 0) {
     scene.Reset(o.init);
     for (int i = 0; i < arm::kSettleSteps; ++i) (void)scene.robot().Step(scene.robot().NoOp());
-    renderer.Render(scene.robot().model(), scene.robot().data(), design.camera, &rgb);
+    renderer.Render(scene.robot().model(), scene.robot().data(), view, &rgb);
     if (!cv::imwrite(o.render, ToBgr(rgb, o.size))) {
       throw core::RuntimeError("cannot write " + o.render);
     }
@@ -96,8 +98,9 @@ int Run(const SimArmOptions& o) {
   for (int i = 0; i < arm::kSettleSteps; ++i) (void)scene.robot().Step(scene.robot().NoOp());
   for (size_t t = 0; t <= r.actions.size(); ++t) {
     const double seconds = static_cast<double>(t) / design.control_rate_hz;
-    renderer.Render(scene.robot().model(), scene.robot().data(), design.camera, &rgb,
-                    camera.At(seconds), distractors.At(seconds));
+    // The wrist camera rides on the hand: only the embodiment's camera wanders.
+    renderer.Render(scene.robot().model(), scene.robot().data(), view, &rgb,
+                    o.wrist ? arm::CameraOffset{} : camera.At(seconds), distractors.At(seconds));
     if (video) writer.write(ToBgr(rgb, o.size));
     const size_t n = r.actions.size() + 1;
     if (!video && (t * o.sheet) / n != ((t + 1) * o.sheet) / n)
@@ -133,6 +136,7 @@ void RegisterSimArm(CLI::App* sim) {
   sub->add_flag("--shadows,!--no-shadows", o->shadows, "render with shadows (default) or not");
   sub->add_option("--sheet", o->sheet, "with a .png: that many frames of the expert's rollout")
       ->check(CLI::Range(1, 1000));
+  sub->add_flag("--wrist", o->wrist, "through the camera on the hand (wristview)");
   sub->add_flag("--all-suites", o->all_suites, "the task's start in all four suites, side by side");
   AddFrameMotionOptions(sub, &o->motion);
   sub->add_option("--seed", o->seed, "seed of the camera's and the distractors' paths")

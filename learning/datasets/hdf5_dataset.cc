@@ -91,6 +91,13 @@ void Validate(const Demo& d, const std::string& where) {
   if (!d.depth.empty())
     CheckCount(where, "depth", d.depth.size(), "values",
                {{"num_steps", d.num_steps}, {"", d.height}, {"", d.width}});
+  for (const auto& [name, frames] : d.views) {
+    Require(!name.empty() && name.find('/') == std::string::npos && name != d.camera,
+            "{}: view '{}' must be non-empty, contain no '/' and not be the camera '{}'", where,
+            name, d.camera);
+    CheckCount(where, "view '" + name + "'", frames.size(), "bytes",
+               {{"num_steps", d.num_steps}, {"", d.height}, {"", d.width}, {"", 3}});
+  }
   CheckCount(where, "proprio", d.proprio.size(), "values",
              {{"num_steps", d.num_steps}, {"proprio_dim", d.proprio_dim}});
   CheckCount(where, "actions", d.actions.size(), "values",
@@ -146,6 +153,11 @@ void WriteDemo(hid_t group, const Demo& d, const std::string& where) {
     WriteArray(obs.get(), d.camera + "_rgb",
                {t, static_cast<hsize_t>(d.height), static_cast<hsize_t>(d.width), 3}, H5T_STD_U8LE,
                H5T_NATIVE_UINT8, d.frames.data(), true, where + "/obs");
+  }
+  for (const auto& [name, frames] : d.views) {
+    WriteArray(obs.get(), name + "_rgb",
+               {t, static_cast<hsize_t>(d.height), static_cast<hsize_t>(d.width), 3}, H5T_STD_U8LE,
+               H5T_NATIVE_UINT8, frames.data(), true, where + "/obs");
   }
   if (!d.depth.empty()) {
     const Handle half = HalfType();
@@ -403,6 +415,15 @@ Demo DatasetReader::Read(int index, const ReadParts& parts) const {
                               depth_dims[2] != hsize_t(d.width) || depth_dims[3] != 1))
     Malformed("{}/{}: {} x {} x {}, the frames are {} x {} x 1", at, depth, depth_dims[1],
               depth_dims[2], depth_dims[3], d.height, d.width);
+  const bool views = parts.views && d.height > 0;
+  for (const std::string& key : views ? ListNames(obs.get(), at) : std::vector<std::string>{}) {
+    if (!key.ends_with("_rgb") || key == rgb || DatasetRank(obs.get(), key, at) != 4) continue;
+    std::vector<uint8_t> view;
+    const auto dims = ReadArray(obs.get(), key, 4, *steps, H5T_NATIVE_UINT8, true, at, &view);
+    // A foreign file's view of another size is not one of this demo's views; it is skipped.
+    if (dims[1] != hsize_t(d.height) || dims[2] != hsize_t(d.width) || dims[3] != 3) continue;
+    d.views[key.substr(0, key.size() - 4)] = std::move(view);
+  }
   return d;
 }
 

@@ -58,6 +58,9 @@ struct Demo {
   int height = 0, width = 0;         // frame size; frames may be empty (0x0) for action-only data
   std::vector<uint8_t> frames;       // T x H x W x 3, row-major
   std::vector<float> depth;          // T x H x W metres along the optical axis; empty: none
+  // Other cameras' frames at the same size (an arm's wrist view), T x H x W x 3 each, written as
+  // obs/<name>_rgb; a name may not be the camera's own or contain '/'.
+  std::map<std::string, std::vector<uint8_t>> views;
   int proprio_dim = 0;
   std::vector<float> proprio;  // T x proprio_dim
   int action_dim = 0;
@@ -126,6 +129,7 @@ class DatasetReader {
     bool features = false;  // Demo::features stays empty (P = 0) when the demo has none
     bool actions = true;    // false: Demo::actions stays empty (labelling never reads them)
     bool low_dim = true;    // false: Demo::low_dim stays empty (training never reads it)
+    bool views = true;      // with frames; false: Demo::views stays empty (nor does training)
   };
   Demo Read(int index, const ReadParts& parts) const;
   std::map<std::string, std::string> attributes() const;  // file-level

@@ -19,7 +19,7 @@ PairDataset PairDataset::Load(const std::vector<std::string>& files, const Frame
   }
   for (size_t fi = 0; fi < files.size(); ++fi) {
     for (int i = 0; i < readers[fi].size(); ++i) {
-      const Demo demo = readers[fi].Read(i, {.low_dim = false});
+      const Demo demo = readers[fi].Read(i, {.low_dim = false, .views = false});
       const std::string source = files[fi] + ":demo " + std::to_string(i);
       if (demo.height <= 0 || demo.width <= 0 || demo.num_steps <= 0) {
         throw core::ConfigError(source, "frames",

@@ -74,8 +74,9 @@ StepData StepData::Load(const std::vector<std::string>& files, const StepDataOpt
     if (pick.file != open_file)
       reader.emplace(DatasetReader::Open(files[pick.file])), open_file = pick.file;
     const bool use_frames = o.frame_size > 0;
-    const Demo d =
-        reader->Read(pick.index, {.frames = use_frames, .features = !use_frames, .low_dim = false});
+    const Demo d = reader->Read(
+        pick.index,
+        {.frames = use_frames, .features = !use_frames, .low_dim = false, .views = false});
     const std::string where = files[pick.file] + ": demo " + std::to_string(pick.index);
     const int64_t t = d.num_steps;
     if (t == 0) continue;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim_clients/mujoco_arm/scene_xml.h"
 #include "sim_clients/mujoco_arm/suites.h"
 
 namespace anyact::sim::arm {
@@ -71,7 +72,8 @@ void DropNoOps(std::vector<Action>* actions, std::vector<Action>* labels) {
 
 learning::Demo ReplayAndRecord(ArmScene* scene, int index, const std::vector<Action>& actions,
                                OffscreenRenderer* renderer, const CameraMotion& camera,
-                               const Distractors& distractors, const std::vector<Action>& labels) {
+                               const Distractors& distractors, const std::vector<Action>& labels,
+                               bool wrist) {
   if (!labels.empty() && labels.size() != actions.size()) {
     throw std::invalid_argument("ReplayAndRecord: one label per action");
   }
@@ -105,6 +107,11 @@ learning::Demo ReplayAndRecord(ArmScene* scene, int index, const std::vector<Act
       renderer->Render(robot.model(), robot.data(), design.camera, &rgb, camera.At(t),
                        distractors.At(t));
       d.frames.insert(d.frames.end(), rgb.begin(), rgb.end());
+      if (wrist) {  // it rides on the hand: no wandering, the same distractors
+        renderer->Render(robot.model(), robot.data(), kWristCamera, &rgb, {}, distractors.At(t));
+        std::vector<uint8_t>& view = d.views[kWristCamera];
+        view.insert(view.end(), rgb.begin(), rgb.end());
+      }
     }
     const std::vector<float> proprio = robot.Proprio();
     d.proprio.insert(d.proprio.end(), proprio.begin(), proprio.end());

@@ -44,9 +44,10 @@ void DropNoOps(std::vector<Action>* actions, std::vector<Action>* labels);
 // (unmoved by default) and `distractors` are drawn into its frames (none by default). The caller
 // sets embodiment_id. With `labels` (one per action), the demo records labels[i] as the action of
 // step i while actions[i] is executed: the expert's correction beside a perturbed command.
+// With `wrist`, the hand's camera (kWristCamera) is recorded too, as one of the demo's views.
 learning::Demo ReplayAndRecord(ArmScene* scene, int index, const std::vector<Action>& actions,
                                OffscreenRenderer* renderer, const CameraMotion& camera = {},
                                const Distractors& distractors = {},
-                               const std::vector<Action>& labels = {});
+                               const std::vector<Action>& labels = {}, bool wrist = false);
 
 }  // namespace anyact::sim::arm

@@ -90,20 +90,24 @@ TEST(DatagenArmTest, EveryTaskOfAWorkerGetsRenderedFrames) {
   std::filesystem::create_directories(dir);
   const std::string file = dir + "/not/yet/arm7_tasks.h5";  // datagen makes the folders
   auto datagen = core::Subprocess::Start(
-      {ANYACT_BIN, "datagen",   "arm", "--embodiment", "arm7", "--suite",   "spatial", "--task",
-       "0",        "1",         "2",   "--demos",      "1",    "--workers", "1",       "--size",
-       "32",       "--perturb", "0",   "--out",        file},
+      {ANYACT_BIN, "datagen",   "arm", "--embodiment", "arm7",  "--suite",   "spatial", "--task",
+       "0",        "1",         "2",   "--demos",      "1",     "--workers", "1",       "--size",
+       "32",       "--perturb", "0",   "--wrist",      "--out", file},
       dir + "/datagen.txt");
   ASSERT_EQ(datagen.Wait(300s), 0);
   const learning::DatasetReader reader = learning::DatasetReader::Open(file);
   ASSERT_EQ(reader.size(), 3);
   for (int i = 0; i < 3; ++i) {
     const learning::Demo d = reader.Read(i);
+    ASSERT_EQ(d.views.count("wristview"), 1u) << "task " << i;
     const size_t frame = 32 * 32 * 3;
-    for (int t : {0, d.num_steps / 2, d.num_steps - 1}) {
-      int64_t sum = 0;
-      for (size_t j = 0; j < frame; ++j) sum += d.frames[t * frame + j];
-      EXPECT_GT(sum / static_cast<int64_t>(frame), 20) << "task " << i << " step " << t;
+    for (const std::vector<uint8_t>* frames : {&d.frames, &d.views.at("wristview")}) {
+      ASSERT_EQ(frames->size(), d.num_steps * frame);
+      for (int t : {0, d.num_steps / 2, d.num_steps - 1}) {
+        int64_t sum = 0;
+        for (size_t j = 0; j < frame; ++j) sum += (*frames)[t * frame + j];
+        EXPECT_GT(sum / static_cast<int64_t>(frame), 20) << "task " << i << " step " << t;
+      }
     }
   }
 }
@@ -188,7 +192,8 @@ TEST(DatagenArmTest, AResumeWithOtherSettingsIsRefusedAndTheFileIsUnchanged) {
   for (const Case& c : {Case{{"--size", "32"}, "--size", "16"},
                         Case{{"--size", "16", "--perturb", "0"}, "--perturb", "0.150000"},
                         Case{{"--size", "16", "--variation", "0.5"}, "--variation", "0.000000"},
-                        Case{{"--size", "16", "--suite", "goal"}, "--suite", "spatial"}}) {
+                        Case{{"--size", "16", "--suite", "goal"}, "--suite", "spatial"},
+                        Case{{"--size", "16", "--wrist"}, "--wrist", "false"}}) {
     std::vector<std::string> args = {"--demos", "2"};
     args.insert(args.end(), c.args.begin(), c.args.end());
     const auto [rc, text] = run(args);

@@ -45,8 +45,12 @@ Demo MakeDemo(int seed, int steps, int height, int width, int proprio_dim, int a
   demo.attributes = {{"episode_id", "ep" + std::to_string(seed)},
                      {"house", "h" + std::to_string(seed * 3)}};
   // Depth (exact in float16: multiples of 1/8 below 64 m) beside the frames of the first demo.
-  if (seed == 0 && height > 0)
+  if (seed == 0 && height > 0) {
     for (int i = 0; i < steps * height * width; ++i) demo.depth.push_back(0.125f * (i % 400));
+    // A second camera's frames (an arm's wrist view) beside the first.
+    std::vector<uint8_t>& wrist = demo.views["wristview"];
+    for (size_t i = 0; i < demo.frames.size(); ++i) wrist.push_back((i * 7 + 3) % 256);
+  }
   if (proprio_dim > 0) {
     // LIBERO's low-dimensional keys, two of them: their own widths and values.
     for (int i = 0; i < steps * 4; ++i) demo.low_dim["ee_ori"].values.push_back(0.5f * i + seed);
@@ -75,6 +79,7 @@ void ExpectSameDemo(const Demo& expected, const Demo& actual) {
   EXPECT_EQ(actual.actions, expected.actions);
   EXPECT_EQ(actual.attributes, expected.attributes);
   EXPECT_EQ(actual.low_dim, expected.low_dim);
+  EXPECT_EQ(actual.views, expected.views);
 }
 
 // The three shapes of demo the simulators produce: with frames, action-only, with proprio.
@@ -133,6 +138,10 @@ TEST(Hdf5DatasetTest, RoundTripsThreeDemosFieldExact) {
   // Training reads skip the state series; demo 2 has two.
   EXPECT_EQ(reader.Read(2).low_dim.size(), 2u);
   EXPECT_TRUE(reader.Read(2, {.low_dim = false}).low_dim.empty());
+  // And the other cameras' frames; demo 0 has one.
+  EXPECT_EQ(reader.Read(0).views.size(), 1u);
+  EXPECT_TRUE(reader.Read(0, {.views = false}).views.empty());
+  EXPECT_TRUE(reader.Read(0, {.frames = false}).views.empty());
 }
 
 TEST(Hdf5DatasetTest, WritesTheRobomimicLayout) {
@@ -148,6 +157,7 @@ TEST(Hdf5DatasetTest, WritesTheRobomimicLayout) {
   EXPECT_GT(H5Lexists(file, "data/demo_0/obs/agentview_rgb", H5P_DEFAULT), 0);
   EXPECT_GT(H5Lexists(file, "data/demo_0/obs/agentview_depth", H5P_DEFAULT), 0);
   EXPECT_EQ(H5Lexists(file, "data/demo_2/obs/agentview_depth", H5P_DEFAULT), 0);
+  EXPECT_GT(H5Lexists(file, "data/demo_0/obs/wristview_rgb", H5P_DEFAULT), 0);
   {
     const hid_t depth = H5Dopen2(file, "data/demo_0/obs/agentview_depth", H5P_DEFAULT);
     const hid_t type = H5Dget_type(depth);
@@ -258,6 +268,16 @@ TEST(Hdf5DatasetTest, WriteRejectsInconsistentSizesNamingTheField) {
   Demo frames_key = MakeDemo(0, 2, 0, 0, 3, 2);
   frames_key.low_dim["wrist_rgb"] = {.dim = 1, .values = {1, 2}};
   EXPECT_NE(MessageOf([&] { writer.Write(frames_key); }).find("low_dim key 'wrist_rgb'"),
+            std::string::npos);
+  Demo short_view = MakeDemo(0, 2, 16, 12, 0, 2);
+  short_view.views["wristview"].pop_back();
+  EXPECT_NE(MessageOf([&] {
+              writer.Write(short_view);
+            }).find("view 'wristview' has 1151 bytes, num_steps 2 x 16 x 12 x 3 = 1152 expected"),
+            std::string::npos);
+  Demo own_view = MakeDemo(0, 2, 16, 12, 0, 2);
+  own_view.views["agentview"] = own_view.frames;
+  EXPECT_NE(MessageOf([&] { writer.Write(own_view); }).find("not be the camera 'agentview'"),
             std::string::npos);
   EXPECT_EQ(writer.size(), 0);  // nothing half-written
   writer.Close();

@@ -16,6 +16,7 @@
 #include "sim_clients/mujoco_arm/arm_design.h"
 #include "sim_clients/mujoco_arm/arm_scene.h"
 #include "sim_clients/mujoco_arm/offscreen_renderer.h"
+#include "sim_clients/mujoco_arm/scene_xml.h"
 #include "sim_clients/mujoco_arm/suites.h"
 
 namespace anyact::sim::arm {
@@ -104,6 +105,27 @@ TEST_P(ArmDesignsTest, EveryGoalObjectIsVisibleInTheFirstFrame) {
     if (!what.starts_with(design.name + " ")) continue;
     EXPECT_EQ(known_hidden[what], kStatesChecked)
         << what << " is visible now: take it off the list";
+  }
+}
+
+// The camera on the hand looks past the fingers, as LIBERO's eye-in-hand: both fingers show in the
+// lower half of its image, whatever arm carries the hand.
+TEST_P(ArmDesignsTest, TheWristCameraSeesBothFingers) {
+  ArmScene scene(ArmDesignByName(GetParam()), Task("spatial", 0));
+  scene.Reset(0);
+  const mjModel* m = scene.robot().model();
+  OffscreenRenderer renderer(m, {64, 64, false});
+  std::vector<int> ids;
+  renderer.RenderGeomIds(m, scene.robot().data(), kWristCamera, &ids);
+  for (const char* finger : {"finger_left", "finger_right"}) {
+    const int body = mj_name2id(m, mjOBJ_BODY, finger);
+    int lower = 0, upper = 0;
+    for (size_t i = 0; i < ids.size(); ++i) {
+      if (ids[i] < 0 || m->geom_bodyid[ids[i]] != body) continue;
+      (i / 64 >= 32 ? lower : upper)++;
+    }
+    EXPECT_GT(lower, 20) << finger;
+    EXPECT_EQ(upper, 0) << finger;
   }
 }
 

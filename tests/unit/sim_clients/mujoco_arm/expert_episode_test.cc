@@ -30,6 +30,27 @@ TEST_P(ExpertEpisodeTest, SolvesATaskAndTheSameInitialStateGivesTheSameFinalHash
   EXPECT_NE(a.final_hash, c.final_hash);
 }
 
+// With the wrist camera on, the demo holds its frames beside the embodiment camera's, which stay
+// exactly as without it; the hand's view changes as the hand moves.
+TEST_P(ExpertEpisodeTest, TheWristViewIsRecordedBesideTheCamerasFrames) {
+  ArmScene scene(ArmDesignByName(GetParam()), Task("spatial", 0));
+  const EpisodeResult r = RunExpertEpisode(&scene, 2);
+  ASSERT_TRUE(r.success);
+  const std::vector<Action> kept = DropNoOps(r.actions);
+  OffscreenRenderer renderer(scene.robot().model(), {32, 32, false});
+  const learning::Demo plain = ReplayAndRecord(&scene, 2, kept, &renderer);
+  const learning::Demo both = ReplayAndRecord(&scene, 2, kept, &renderer, {}, {}, {}, true);
+  EXPECT_TRUE(plain.views.empty());
+  ASSERT_EQ(both.views.count("wristview"), 1u);
+  const std::vector<uint8_t>& wrist = both.views.at("wristview");
+  EXPECT_EQ(both.frames, plain.frames);
+  ASSERT_EQ(wrist.size(), both.frames.size());
+  EXPECT_NE(wrist, both.frames);
+  const size_t frame = 32 * 32 * 3;
+  EXPECT_FALSE(std::equal(wrist.begin(), wrist.begin() + frame, wrist.end() - frame))
+      << "the wrist view did not change over the episode";
+}
+
 TEST_P(ExpertEpisodeTest, FilteredReplayRecordsADemoOfTheEmbodimentsShape) {
   const ArmDesign& design = ArmDesignByName(GetParam());
   ArmScene scene(design, Task("spatial", 0));

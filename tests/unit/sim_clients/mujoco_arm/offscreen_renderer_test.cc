@@ -18,6 +18,7 @@
 #include "sim_clients/mujoco_arm/arm_scene.h"
 #include "sim_clients/mujoco_arm/mujoco_model.h"
 #include "sim_clients/mujoco_arm/offscreen_renderer.h"
+#include "sim_clients/mujoco_arm/scene_xml.h"
 #include "sim_clients/mujoco_arm/suites.h"
 
 namespace anyact::sim::arm {
@@ -43,6 +44,20 @@ TEST(OffscreenRendererTest, AgentviewSeesTheTableAndARedCube) {
   // The bottom rows are table, the top-left corner is the dark background behind it.
   EXPECT_GT(rgb[(127 * 128 + 64) * 3], rgb[0]);
   EXPECT_THROW(renderer.Render(m, d, "nosuch", &rgb), std::exception);
+}
+
+// LIBERO records 256 px frames: every scene's buffer holds them, and no more.
+TEST(OffscreenRendererTest, RendersLiberosTwoHundredFiftySixPixelFrames) {
+  ArmRobot robot(ArmDesignByName("arm7"), "");
+  OffscreenRenderer renderer(robot.model(), {kMaxImageSize, kMaxImageSize, false});
+  std::vector<uint8_t> rgb;
+  renderer.Render(robot.model(), robot.data(), "agentview", &rgb);
+  ASSERT_EQ(kMaxImageSize, 256);
+  ASSERT_EQ(rgb.size(), 256u * 256 * 3);
+  // Drawn to the last row and column: the bottom-right corner is table, not an unwritten buffer.
+  const uint8_t* corner = &rgb[(256 * 256 - 1) * 3];
+  EXPECT_GT(corner[0], corner[2] + 30);
+  EXPECT_THROW(OffscreenRenderer(robot.model(), {257, 257, false}), core::RuntimeError);
 }
 
 // The geom-id view names the cube's geom where the colour view shows red, and nothing elsewhere.
