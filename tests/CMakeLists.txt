@@ -56,6 +56,7 @@ anyact_test(planar_nav_unit_test
           unit/sim_clients/planar_nav/episodes_test.cc unit/sim_clients/planar_nav/instructions_test.cc
           unit/sim_clients/planar_nav/walkers_test.cc unit/sim_clients/planar_nav/pursuit_expert_test.cc
           unit/sim_clients/planar_nav/observation_test.cc
+          unit/sim_clients/planar_nav/evaluate_test.cc
   LIBS anyact_planar_nav
   LABELS unit)
 

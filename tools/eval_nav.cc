@@ -47,8 +47,9 @@ int Run(const EvalNavOptions& o) {
         agent = nav::RandomAgent(o.seed);
       else if (name == "forward")
         agent = nav::ForwardOnlyAgent();
-      else if (name != "expert") {
-        throw core::ConfigError("eval nav", "--agents", name, "expected expert, random, forward");
+      else if (name != "expert" && name != "last-named") {
+        throw core::ConfigError("eval nav", "--agents", name,
+                                "expected expert, random, forward or last-named");
       }
       nav::EvalParams params;
       params.stop_at_oracle_success = oracle_stop;
@@ -61,8 +62,11 @@ int Run(const EvalNavOptions& o) {
           nav::TrajectoryRecord r{.agent = name,
                                   .protocol = oracle_stop ? "univla_oracle_stop" : "vln_ce",
                                   .episode = &e};
-          r.metrics = evaluator.Run(e, split.ground_truth.at(e.episode_id),
-                                    name == "expert" ? nullptr : &agent, &r.trajectory);
+          const nav::GroundTruth& gt = split.ground_truth.at(e.episode_id);
+          r.metrics =
+              name == "last-named"
+                  ? evaluator.RunLastNamedObject(e, gt, &r.trajectory)
+                  : evaluator.Run(e, gt, name == "expert" ? nullptr : &agent, &r.trajectory);
           summary.Add(r.metrics);
           if (!o.trajectories.empty()) records.push_back(std::move(r));
           progress.Update(static_cast<int64_t>(i + 1));
@@ -101,7 +105,10 @@ void RegisterEval(CLI::App& app) {
   auto* sub = eval->add_subcommand("nav", "VLN-CE metrics of agents on navigation episodes");
   auto o = std::make_shared<EvalNavOptions>();
   AddEpisodeOptions(sub, &o->episodes, &o->split);
-  sub->add_option("--agents", o->agents, "expert, random, forward")->capture_default_str();
+  sub->add_option("--agents", o->agents,
+                  "expert, random, forward, last-named (the expert's path to the furniture the "
+                  "instruction names last: what an instruction asks beyond finding one object)")
+      ->capture_default_str();
   // --trials, the count every eval verb takes; --limit is its older name.
   sub->add_option("--trials,--limit", o->limit, "only the first N episodes (0: all)")
       ->check(CLI::Range(0, 100000000));

@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,13 @@ using Agent = std::function<Action(const Pose& pose, int step)>;
 Agent RandomAgent(uint64_t seed);
 // Forward-only: 37 forward steps (R2R's mean oracle path of 9.27 m), then STOP.
 Agent ForwardOnlyAgent();
+
+// R2R's "last landmark" shortcut, as a diagnostic: the furniture the instruction names last (by
+// its name or one of the grammar's synonyms, whole words), its instance nearest to `start` by
+// geodesic distance, and a free point next to it. nullopt when no furniture is named. An
+// instruction this solves asks for no more than finding that one object.
+std::optional<Vec2> LastNamedObject(const NavGraph& graph, const std::string& instruction,
+                                    Vec2 start);
 
 struct EvalParams {
   int max_steps = 500;
@@ -47,11 +55,16 @@ class Evaluator {
   // given, receives what was scored.
   EpisodeMetrics Run(const Episode& episode, const GroundTruth& gt, const Agent* agent,
                      Trajectory* trajectory = nullptr);
+  // The expert's path to LastNamedObject instead of the goal (it stops at once when the
+  // instruction names no furniture), scored against the episode's goal.
+  EpisodeMetrics RunLastNamedObject(const Episode& episode, const GroundTruth& gt,
+                                    Trajectory* trajectory = nullptr);
   // The expert's moves over the episodes Run gave it so far.
   const ActionMix& expert_mix() const { return expert_mix_; }
 
  private:
   House& HouseOf(uint64_t seed);
+  EpisodeMetrics Score(EpisodeInput in, Trajectory* trajectory) const;
   EvalParams params_;
   std::map<uint64_t, std::shared_ptr<House>> houses_;
   ActionMix expert_mix_;
