@@ -187,8 +187,10 @@ int RunClient(const ClientOptions& o) {
     core::LogInfo("{}: {} episodes recorded", o.record, recorder->demos());
     recorder->Close();
   }
-  // The last EpisodeEvent is reliable: give its heartbeat rounds time to reach the readers.
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // The events are reliable: the monitors matched now get the last ones before this exits.
+  if (!runner.FlushEvents(std::chrono::seconds(3)))
+    core::LogWarn("{}: a monitor did not acknowledge the last episode events within 3 s",
+                  spec.name);
   int successes = 0, errors = 0;
   uint64_t held = 0, stale = 0;
   for (const auto& r : done) {

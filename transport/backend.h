@@ -1,6 +1,7 @@
 #pragma once
 // The interface each DDS vendor implements. Internal to transport/: users see transport.h only.
 
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -22,6 +23,9 @@ class WriterBackend {
   // The sample is already validated; returns the vendor's failure, if any.
   virtual core::Status Write(const T& sample) = 0;
   virtual int MatchedReaders() const = 0;
+  // Blocks until every matched reliable reader acknowledged every sample written, or the timeout;
+  // true when they all did (at once when none is matched).
+  virtual bool WaitForAcknowledgments(std::chrono::nanoseconds timeout) = 0;
 };
 
 // A reader delivers into its ReaderCore from the vendor's threads until it is destroyed.

@@ -72,6 +72,11 @@ class Writer {
     }
     return true;
   }
+  // Until every matched reliable reader has every sample written (or the timeout): what a
+  // process calls before it exits, so that its last samples are not lost with it.
+  bool WaitForAcknowledgments(core::Duration timeout) {
+    return backend_->WaitForAcknowledgments(timeout);
+  }
   uint64_t rejected() const { return rejected_; }
   const std::string& topic() const { return topic_; }
 

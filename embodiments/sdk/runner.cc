@@ -284,6 +284,10 @@ Runner::Runner(transport::Participant* participant, const EmbodimentSpec& spec,
 
 Runner::~Runner() = default;
 
+bool Runner::FlushEvents(core::Duration timeout) {
+  return state_->events->WaitForAcknowledgments(timeout);
+}
+
 std::vector<EpisodeReport> Runner::Run(const std::vector<sim::EpisodeSpec>& episodes,
                                        const std::atomic<bool>& stop, const StepSink& sink,
                                        const EpisodeSink& on_end) {

@@ -93,6 +93,9 @@ class Runner {
   std::vector<EpisodeReport> Run(const std::vector<sim::EpisodeSpec>& episodes,
                                  const std::atomic<bool>& stop, const StepSink& sink = nullptr,
                                  const EpisodeSink& on_end = nullptr);
+  // Until every reader matched on the episode-event topic has acknowledged this robot's events
+  // (or the timeout): call before the process exits, or its last events may leave with it.
+  bool FlushEvents(core::Duration timeout);
 
  private:
   struct State;

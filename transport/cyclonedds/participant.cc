@@ -1,6 +1,7 @@
 // The Cyclone DDS backend: one dds participant per anyact Participant, one topic per name, and a
 // listener per reader that takes loaned samples, converts them and hands them to the ReaderCore.
 
+#include <algorithm>
 #include <map>
 #include <mutex>
 
@@ -73,6 +74,10 @@ class CycloneWriter : public WriterBackend<T> {
     dds_publication_matched_status_t st{};
     dds_get_publication_matched_status(writer_, &st);
     return static_cast<int>(st.current_count);
+  }
+
+  bool WaitForAcknowledgments(std::chrono::nanoseconds timeout) override {
+    return dds_wait_for_acks(writer_, std::max<int64_t>(0, timeout.count())) == DDS_RETCODE_OK;
   }
 
  private:

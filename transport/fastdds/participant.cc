@@ -2,6 +2,7 @@
 // (UDP only, so that SIGKILLed processes leave no shared-memory segments behind), and a listener
 // per reader that takes samples, converts them and hands them to the ReaderCore.
 
+#include <algorithm>
 #include <exception>
 #include <map>
 #include <mutex>
@@ -180,6 +181,13 @@ class FastWriter : public WriterBackend<T> {
     dds::PublicationMatchedStatus st;
     writer_->get_publication_matched_status(st);
     return st.current_count;
+  }
+
+  bool WaitForAcknowledgments(std::chrono::nanoseconds timeout) override {
+    const int64_t ns = std::max<int64_t>(0, timeout.count());
+    const eprosima::fastrtps::Duration_t wait(static_cast<int32_t>(ns / 1000000000),
+                                              static_cast<uint32_t>(ns % 1000000000));
+    return writer_->wait_for_acknowledgments(wait) == ReturnCode_t::RETCODE_OK;
   }
 
  private:

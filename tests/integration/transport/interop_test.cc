@@ -30,7 +30,7 @@ std::string PairName(const ::testing::TestParamInfo<Pair>& info) {
   return std::string(name(info.param.writer)) + "To" + name(info.param.reader);
 }
 
-enum Case : uint32_t { kTypes, kKeys, kBig, kAlive, kStream, kMalformed };
+enum Case : uint32_t { kTypes, kKeys, kBig, kAlive, kStream, kMalformed, kLast };
 
 class InteropTest : public ::testing::TestWithParam<Pair> {
  protected:
@@ -169,6 +169,26 @@ TEST_P(InteropTest, ReliableKeepAllStreamSurvivesTwentyPercentLoss) {
     ASSERT_EQ(got[i].seq, i) << "out of order at " << i;
     ASSERT_TRUE(got[i] == testing::SamplePing(i, 1024)) << "payload differs at " << i;
   }
+}
+
+// A writer that waited for the acknowledgments before it exited has delivered everything, though
+// 30% of the datagrams were lost both ways and it left at once (a robot's last EpisodeEvents).
+TEST_P(InteropTest, ABurstAcknowledgedBeforeTheWriterExitsArrivesWhole) {
+  constexpr double kLoss = 0.3;
+  auto p = Join(kLast, kLoss);
+  auto events = p->CreateReader<msg::Ping>("test/last", StreamQos());
+  auto go = p->CreateWriter<msg::Ping>("test/last_go", StatusQos());
+  auto peer = StartPeer("last", kLast, kLoss);
+  const auto matched_by = std::chrono::steady_clock::now() + 60s;
+  while (events->Stats().matched_writers < 1 && std::chrono::steady_clock::now() < matched_by) {
+    std::this_thread::sleep_for(5ms);
+  }
+  ASSERT_EQ(events->Stats().matched_writers, 1);
+  ASSERT_TRUE(go->Write(testing::SamplePing(0, 8)).ok());
+  ASSERT_EQ(peer.Wait(90s), 0) << "the writer's acknowledgments";
+  auto got = Collect(*events, 40, 5s);
+  ASSERT_EQ(got.size(), 40u) << "samples lost with the writer";
+  for (uint64_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].seq, i);
 }
 
 TEST_P(InteropTest, MalformedSamplesAreRejectedCountedAndSurvived) {

@@ -29,6 +29,20 @@ std::unique_ptr<Writer<T>> Open(Participant& p, const std::string& topic, Writer
   return w;
 }
 
+// Until the reader says on `topic` that it matched this side's writer (exits 3 otherwise).
+void WaitForGo(Participant& p, const std::string& topic) {
+  auto go = p.CreateReader<msg::Ping>(topic, StatusQos());
+  const auto end = std::chrono::steady_clock::now() + kMatchTimeout;
+  std::vector<msg::Ping> said;
+  while (said.empty() && std::chrono::steady_clock::now() < end) {
+    if (go->Wait(std::chrono::milliseconds(50))) go->Take(&said);
+  }
+  if (said.empty()) {
+    std::fprintf(stderr, "peer: the reader never said it matched\n");
+    std::exit(3);
+  }
+}
+
 template <typename T>
 void Put(Writer<T>& w, const T& m) {
   if (core::Status s = w.Write(m); !s.ok()) {
@@ -82,16 +96,7 @@ void Big(Participant& p) {
 // starts when the reader says it matched, on a transient-local topic that a late reader still gets.
 void Stream(Participant& p) {
   auto ping = Open<msg::Ping>(p, "test/stream");
-  auto go = p.CreateReader<msg::Ping>("test/stream_go", StatusQos());
-  const auto end = std::chrono::steady_clock::now() + kMatchTimeout;
-  std::vector<msg::Ping> said;
-  while (said.empty() && std::chrono::steady_clock::now() < end) {
-    if (go->Wait(std::chrono::milliseconds(50))) go->Take(&said);
-  }
-  if (said.empty()) {
-    std::fprintf(stderr, "peer: the reader never said it matched\n");
-    std::exit(3);
-  }
+  WaitForGo(p, "test/stream_go");
   for (uint64_t i = 0; i < 1000; ++i) {
     // A full KEEP_ALL history blocks a write for max_blocking (5 s) and then refuses it: flow
     // control, not loss. On a loaded machine with 20% loss the acks can lag that long, so the
@@ -105,6 +110,19 @@ void Stream(Participant& p) {
     }
   }
   std::this_thread::sleep_for(std::chrono::hours(1));
+}
+
+// A robot's last events before it exits: a burst on a reliable topic once the reader said it
+// matched, then the wait for every reader's acknowledgment, then the process ends at once.
+void Last(Participant& p) {
+  auto events = Open<msg::Ping>(p, "test/last");
+  WaitForGo(p, "test/last_go");
+  for (uint64_t i = 0; i < 40; ++i) Put(*events, testing::SamplePing(i, 256));
+  if (!events->WaitForAcknowledgments(std::chrono::seconds(60))) {
+    std::fprintf(stderr, "peer: not acknowledged within 60 s\n");
+    std::exit(5);
+  }
+  std::exit(0);  // no destructors, no linger: the process is gone
 }
 
 void Alive(Participant& p) {
@@ -169,6 +187,8 @@ int main(int argc, char** argv) {
     Stream(*participant);
   else if (which == "alive")
     Alive(*participant);
+  else if (which == "last")
+    Last(*participant);
   else if (which == "malformed")
     Malformed(*participant);
   else if (which == "announce")
