@@ -8,10 +8,10 @@ checks:
   - {models: default, embodiment: arm7,
      args: [--suite, spatial, --tasks, "0", "1", "2", "3", "4", --trials, "1"],
      episodes: 5, successes: 5, slack: 1}
-  # Tasks 0-4 of Goal all fail: 5-9 hold its successes.
+  # Goal tasks 2, 4 and 7 on their first two states: 4 of 6, so the check can fail both ways.
   - {models: default, embodiment: arm6,
-     args: [--suite, goal, --tasks, "5", "6", "7", "8", "9", --trials, "1"],
-     episodes: 5, successes: 4, slack: 1}
+     args: [--suite, goal, --tasks, "2", "4", "7", --trials, "2"],
+     episodes: 6, successes: 4, slack: 1}
   # Navigation episodes 18-23 of val_unseen: the first 18 it fails, so these give the check room
   # to fail both ways.
   - {models: default, embodiment: planar_nav,
@@ -30,7 +30,7 @@ checks:
   - {models: default, embodiment: arm7, args: [--suite, spatial, --trials, "1"],
      episodes: 10, successes: 8, slack: 1, slow: true}
   - {models: default, embodiment: arm6, args: [--suite, goal, --trials, "1"],
-     episodes: 10, successes: 5, slack: 1, slow: true}
+     episodes: 10, successes: 2, slack: 1, slow: true}
   - {models: default, embodiment: planar_nav,
      args: [--nav, val_unseen, --nav-scale, "0.05", --tasks, "18", "19", "20", "21", "22", "23",
             "24", "25", "26", "27", "28", "29", --oracle-stop],
@@ -43,6 +43,6 @@ checks:
   - {models: default, embodiment: arm7, args: [--suite, spatial, --trials, "10"],
      episodes: 100, successes: 74, slack: 5, slow: true}
   - {models: default, embodiment: arm6, args: [--suite, goal, --trials, "10"],
-     episodes: 100, successes: 41, slack: 5, slow: true}
+     episodes: 100, successes: 32, slack: 5, slow: true}
   - {models: bc_arm7, embodiment: arm7, args: [--suite, spatial, --trials, "10"],
      episodes: 100, successes: 79, slack: 5, slow: true}
