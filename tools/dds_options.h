@@ -1,5 +1,6 @@
 #pragma once
-// The DDS options every `anyact` verb shares: --dds, --domain, --discovery.
+// The DDS options every `anyact` verb shares: --dds, --domain, --discovery, and --dds-loss (fault
+// injection).
 
 #include <string>
 
@@ -13,6 +14,7 @@ struct DdsOptions {
   std::string vendor = "cyclonedds";
   uint32_t domain = 0;
   std::string discovery = "loopback";
+  double loss = 0;  // share of the datagrams this process sends that are dropped (fault injection)
 };
 
 inline void AddDdsOptions(CLI::App* app, DdsOptions* o) {
@@ -29,6 +31,11 @@ inline void AddDdsOptions(CLI::App* app, DdsOptions* o) {
       ->envname("ANYACT_DISCOVERY")
       ->capture_default_str()
       ->check(CLI::IsMember({"loopback", "network"}));
+  app->add_option("--dds-loss", o->loss,
+                  "fault injection: drop this share of the datagrams the process sends (0 to 0.9)")
+      ->envname("ANYACT_DDS_LOSS")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.9));
 }
 
 inline transport::ParticipantConfig ToConfig(const DdsOptions& o, const std::string& name) {
@@ -37,6 +44,7 @@ inline transport::ParticipantConfig ToConfig(const DdsOptions& o, const std::str
   c.domain_id = o.domain;
   c.discovery = transport::ParseDiscovery(o.discovery);
   c.name = name;
+  c.test_loss = o.loss;
   return c;
 }
 

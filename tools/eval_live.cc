@@ -145,7 +145,8 @@ int RunLive(const EvalLiveOptions& o) {
   auto launch = core::Subprocess::Start(
       {core::SelfExecutable(), "launch", file, "--logs", o.run_dir + "/logs", "--timeout",
        fmt::format("{}", o.timeout_s), "--dds", o.dds.vendor, "--domain",
-       std::to_string(o.dds.domain), "--discovery", o.dds.discovery},
+       std::to_string(o.dds.domain), "--discovery", o.dds.discovery, "--dds-loss",
+       fmt::format("{}", o.dds.loss)},
       out);
   int rc;
   bool signalled = false;

@@ -15,6 +15,8 @@
 #include <mutex>
 #include <thread>
 
+#include <fmt/format.h>
+
 #include "core/error.h"
 #include "core/log.h"
 #include "core/subprocess.h"
@@ -77,7 +79,8 @@ void Start(Child* c, const LaunchOptions& o, const std::string& logs) {
   argv.insert(argv.end(), c->spec.args.begin(), c->spec.args.end());
   for (const std::string& a :
        {std::string("--dds"), c->spec.dds, std::string("--domain"), std::to_string(o.dds.domain),
-        std::string("--discovery"), o.dds.discovery})
+        std::string("--discovery"), o.dds.discovery, std::string("--dds-loss"),
+        fmt::format("{}", o.dds.loss)})
     argv.push_back(a);
   int fds[2];
   if (pipe(fds) != 0) throw core::RuntimeError("launch: pipe failed");

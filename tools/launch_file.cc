@@ -71,7 +71,7 @@ LaunchFile ReadLaunchFile(const std::string& path) {
         for (const auto& a : p["args"]) lp.args.push_back(a.as<std::string>());
       }
       for (const std::string& a : lp.args) {
-        if (a == "--dds" || a == "--domain" || a == "--discovery")
+        if (a == "--dds" || a == "--domain" || a == "--discovery" || a == "--dds-loss")
           throw core::ConfigError(path, where + "args", a,
                                   "set by the launcher (use the entry's dds key)");
       }

@@ -1,5 +1,6 @@
 #include "transport/fastdds/lossy_transport.h"
 
+#include <atomic>
 #include <mutex>
 #include <random>
 
@@ -13,6 +14,8 @@ namespace rtps = eprosima::fastdds::rtps;
 using eprosima::fastrtps::rtps::LocatorsIterator;
 using eprosima::fastrtps::rtps::octet;
 using eprosima::fastrtps::rtps::SenderResource;
+
+std::atomic<uint64_t> g_sent{0}, g_dropped{0};
 
 class LossyDescriptor : public rtps::ChainingTransportDescriptor {
  public:
@@ -34,9 +37,13 @@ class LossyTransport : public rtps::ChainingTransport {
 
   bool send(SenderResource* low, const octet* data, uint32_t size, LocatorsIterator* begin,
             LocatorsIterator* end, const std::chrono::steady_clock::time_point& timeout) override {
+    ++g_sent;
     {
       std::lock_guard lock(mu_);
-      if (std::uniform_real_distribution<double>(0, 1)(rng_) < descriptor_.loss()) return true;
+      if (std::uniform_real_distribution<double>(0, 1)(rng_) < descriptor_.loss()) {
+        ++g_dropped;
+        return true;
+      }
     }
     return low->send(data, size, begin, end, timeout);
   }
@@ -63,5 +70,7 @@ std::shared_ptr<rtps::TransportDescriptorInterface> MakeLossyTransport(
     std::shared_ptr<rtps::TransportDescriptorInterface> inner, double loss) {
   return std::make_shared<LossyDescriptor>(std::move(inner), loss);
 }
+
+LossyCounts LossyTransportCounts() { return {g_sent.load(), g_dropped.load()}; }
 
 }  // namespace anyact::transport::fast

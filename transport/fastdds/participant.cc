@@ -22,6 +22,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "core/error.h"
+#include "core/log.h"
 #include "transport/backend.h"
 #include "transport/fastdds/convert.h"
 #include "transport/fastdds/lossy_transport.h"
@@ -268,7 +269,7 @@ class FastReader : public ReaderBackend, public dds::DataReaderListener {
 class FastParticipant : public ParticipantBackend,
                         public std::enable_shared_from_this<FastParticipant> {
  public:
-  explicit FastParticipant(const ParticipantConfig& config) {
+  explicit FastParticipant(const ParticipantConfig& config) : lossy_(config.test_loss > 0) {
     auto* factory = dds::DomainParticipantFactory::get_instance();
     participant_ = factory->create_participant(config.domain_id, ParticipantQos(config));
     if (!participant_) {
@@ -281,6 +282,10 @@ class FastParticipant : public ParticipantBackend,
   ~FastParticipant() override {
     participant_->delete_contained_entities();
     dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    if (lossy_) {
+      const fast::LossyCounts n = fast::LossyTransportCounts();
+      core::LogInfo("fastdds: fault injection dropped {} of {} datagrams sent", n.dropped, n.sent);
+    }
   }
 
 #define ANYACT_FAST_METHODS(T)                                                                     \
@@ -328,6 +333,7 @@ class FastParticipant : public ParticipantBackend,
     return t;
   }
 
+  bool lossy_;  // with the fault-injecting transport: say what it dropped at the end
   dds::DomainParticipant* participant_ = nullptr;
   dds::Publisher* publisher_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;

@@ -339,6 +339,67 @@ TEST(FaultsTest, OneStepEpisodesBackToBackAllFinishOnFastDds) {
   EXPECT_EQ(server.Wait(30s), 0) << ReadFile(dir + "/server.log");
 }
 
+// A fifth of every datagram lost, both ways (the server and the robot each drop 20% of what they
+// send): every episode ends, and each one that held no step ends exactly as without loss (outcome,
+// steps and final state), so no step executed a reply meant for another step. Fast DDS counts what
+// its fault-injecting transport dropped; Cyclone's own lossiness does not report.
+class LossTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(LossTest, EpisodesUnderTwentyPercentLossEndAsWithoutIt) {
+  const char* dds = GetParam();
+  const bool fast = std::string(dds) == "fastdds";
+  const uint32_t domain = testing::TestDomain(fast ? 78 : 77);
+  const std::string dir = CaseDir(std::string("loss_") + dds);
+  std::map<bool, std::vector<msg::EpisodeEvent>> ends;  // by lossy
+  for (bool lossy : {false, true}) {
+    const std::vector<std::string> loss = {"--dds-loss", lossy ? "0.2" : "0"};
+    Observer observer(fast ? Vendor::kFastDds : Vendor::kCycloneDds, domain);
+    const std::string tag = lossy ? "_lossy" : "";
+    std::vector<std::string> serve = {
+        "serve", "--models", Models(), "--max-batch", "4", "--threads", "1", "--dds", dds};
+    serve.insert(serve.end(), loss.begin(), loss.end());
+    auto server = Start(serve, domain, dir + "/server" + tag + ".log");
+    std::vector<std::string> more = {"--suite", "spatial",  "--tasks", "0",
+                                     "1",       "--trials", "1",       "--max-steps",
+                                     "50",      "--clock",  "sim"};
+    more.insert(more.end(), loss.begin(), loss.end());
+    auto arm = StartClient("arm7", dds, domain, more, dir + "/arm" + tag + ".log");
+    EXPECT_EQ(arm.Wait(240s), 0) << ReadFile(dir + "/arm" + tag + ".log");
+    EXPECT_TRUE(WaitUntil(10s, [&] { return observer.Ends(kArm7) == 2; })) << observer.Summary();
+    ends[lossy] = observer.EndEvents(kArm7);
+    server.Signal(SIGTERM);
+    EXPECT_EQ(server.Wait(30s), 0) << ReadFile(dir + "/server" + tag + ".log");
+    if (fast && lossy) {  // the loss was there: the server's transport dropped datagrams
+      std::smatch m;
+      const std::string log = ReadFile(dir + "/server" + tag + ".log");
+      ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(dropped (\d+) of (\d+) datagrams)")))
+          << log;
+      const uint64_t dropped = std::stoull(m[1]), sent = std::stoull(m[2]);
+      EXPECT_GT(dropped, sent / 10) << m[0];
+      EXPECT_LT(dropped, sent * 3 / 10) << m[0];
+    }
+  }
+  ASSERT_EQ(ends[false].size(), 2u);
+  ASSERT_EQ(ends[true].size(), 2u);
+  int compared = 0;
+  for (const msg::EpisodeEvent& lossy : ends[true]) {
+    const auto clean = std::find_if(ends[false].begin(), ends[false].end(), [&](const auto& e) {
+      return e.episode_id == lossy.episode_id;
+    });
+    ASSERT_NE(clean, ends[false].end()) << "episode " << lossy.episode_id;
+    EXPECT_EQ(Metric(*clean, "held_steps"), 0) << "the lossless run held";
+    if (Metric(lossy, "held_steps") > 0) continue;  // a hold is a step of its own: not comparable
+    ++compared;
+    EXPECT_EQ(lossy.success, clean->success) << lossy.episode_id;
+    EXPECT_EQ(lossy.steps, clean->steps) << lossy.episode_id;
+    EXPECT_EQ(Metric(lossy, "state_hash"), Metric(*clean, "state_hash")) << lossy.episode_id;
+  }
+  EXPECT_GE(compared, 1) << "every lossy episode held: nothing was compared";
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, LossTest, ::testing::Values("cyclonedds", "fastdds"),
+                         [](const auto& p) { return std::string(p.param); });
+
 // Replies injected by this process for every request the robot sends, while that request is
 // outstanding: the same robot's id with an older request id, with another step, and another
 // robot's id with the outstanding request's exact ids. None may be executed: no ActionChunk for
