@@ -11,8 +11,9 @@
 //        mixed    good, bool2, seqlen, good, ... back to back (no pause between samples), sample
 //                 i as robot id(raw_observation_peer) + i, so that none pushes another out of
 //                 the reader's per-robot history before it is taken
-// It writes COUNT samples once a reader matched, waits for their acknowledgements and exits 0;
-// it prints "raw peer: sent N MODE (G good)" on stdout. Discovery is anyact's loopback setup.
+// It writes COUNT samples once a reader matched (20 ms apart, or back to back with `flood`), waits
+// for their acknowledgements and exits 0; it prints "raw peer: sent N MODE (G good) in S s".
+// Discovery is anyact's loopback setup.
 
 #include <chrono>
 #include <cstdio>
@@ -164,11 +165,13 @@ anyact::wire::Observation Sample(uint32_t i) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::fprintf(stderr,
-                 "usage: raw_observation_peer bool2|seqlen|longtext|good|mixed DOMAIN COUNT\n");
+  if (argc != 4 && !(argc == 5 && std::string(argv[4]) == "flood")) {
+    std::fprintf(
+        stderr,
+        "usage: raw_observation_peer bool2|seqlen|longtext|good|mixed DOMAIN COUNT [flood]\n");
     return 2;
   }
+  const bool flood = argc == 5;  // back to back, as fast as the reliable protocol lets it
   const std::string which = argv[1];
   Mode mode;
   if (which == "bool2") {
@@ -228,6 +231,7 @@ int main(int argc, char** argv) {
     }
   }
   int sent = 0, good = 0;
+  const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < count; ++i) {
     anyact::wire::Observation o = Sample(static_cast<uint32_t>(i));
     Mode m = mode;
@@ -239,12 +243,18 @@ int main(int argc, char** argv) {
     if (writer->write(&o)) {
       ++sent;
       good += m == Mode::kGood;
+      if (flood && sent % 500 == 0) {  // a flood may be stopped before its end: say how far it got
+        std::printf("raw peer: written %d\n", sent);
+        std::fflush(stdout);
+      }
     }
-    if (mode != Mode::kMixed) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (mode != Mode::kMixed && !flood) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const bool acked =
       writer->wait_for_acknowledgments(Duration_t(10, 0)) == ReturnCode_t::RETCODE_OK;
-  std::printf("raw peer: sent %d %s (%d good)%s\n", sent, argv[1], good,
+  std::printf("raw peer: sent %d %s (%d good) in %.1f s%s\n", sent, argv[1], good, seconds,
               acked ? "" : " (not all acknowledged)");
   std::fflush(stdout);
   participant->delete_contained_entities();
