@@ -21,6 +21,11 @@ target_compile_definitions(transport_interop_test PRIVATE
   ANYACT_PEER_PATH="$<TARGET_FILE:transport_peer>")
 add_dependencies(transport_interop_test transport_peer)
 
+anyact_test(core_unit_test
+  SOURCES unit/core/log_throttle_test.cc
+  LIBS anyact_core
+  LABELS unit)
+
 anyact_test(transport_unit_test
   SOURCES unit/transport/validate_test.cc unit/transport/fp16_test.cc
           unit/transport/config_test.cc unit/transport/reader_core_test.cc

@@ -6,6 +6,9 @@
 
 #include <dds/dds.h>
 
+#include "core/clock.h"
+#include "core/log_throttle.h"
+
 namespace anyact::transport::cyclone {
 namespace {
 
@@ -18,6 +21,8 @@ struct Registry {
   std::mutex mu;
   std::vector<Entry> readers;
   bool installed = false;
+  // Cyclone prints a line per sample it cannot deserialize: a peer's flood would fill the log.
+  core::LogThrottle throttle{5, 10'000'000'000};
 };
 
 Registry& TheRegistry() {
@@ -25,11 +30,27 @@ Registry& TheRegistry() {
   return *r;
 }
 
-void Sink(void*, const dds_log_data_t* d) {
-  std::string_view line(d->message, d->size);
+void Print(std::string_view line) {
   std::fwrite(line.data(), 1, line.size(), stderr);  // what the default sink prints
   if (line.empty() || line.back() != '\n') std::fputc('\n', stderr);
-  CountDropIn(line);
+}
+
+void Sink(void*, const dds_log_data_t* d) {
+  std::string_view line(d->message, d->size);
+  CountDropIn(line);  // every one is counted, printed or not
+  const auto failure = ParseDeserializationFailure(line);
+  if (!failure) return Print(line);
+  uint64_t held = 0;
+  {
+    Registry& r = TheRegistry();
+    std::lock_guard lock(r.mu);
+    if (!r.throttle.Admit(failure->topic, core::WallNs(), &held)) return;
+  }
+  Print(line);
+  if (held > 0)
+    std::fprintf(stderr,
+                 "(and %llu more samples on %s that Cyclone could not deserialize; all counted)\n",
+                 static_cast<unsigned long long>(held), failure->topic.c_str());
 }
 
 }  // namespace
