@@ -24,18 +24,7 @@ EVAL="--embodiment $EMBODIMENT --suite $SUITE --trials $TRIALS --temperature 0 -
 DATA="$WORK/data/${EMBODIMENT}_$SUITE.h5"
 mkdir -p "$WORK/data" "$WORK/done" "$WORK/eval"
 
-stage() {
-  local name=$1
-  shift
-  if [ -e "$WORK/done/$name" ]; then
-    echo "== $name: done earlier"
-    return
-  fi
-  echo "== $name: $*"
-  local start=$SECONDS
-  "$@"
-  echo "$((SECONDS - start)) s" > "$WORK/done/$name"
-}
+source scripts/lib/stages.sh
 
 # A folder per fraction that shares the frozen policy: the shipped files, this robot's decoder.
 policy_copy() {

@@ -29,18 +29,7 @@ ARM_DECODER="--steps ${ARM_DECODER_STEPS:-30000} --warmup 300 --lr 1e-3"
 BC="--steps ${BC_STEPS:-15000} --warmup 300 --lr 1e-3"
 mkdir -p "$WORK/data" "$WORK/done"
 
-stage() {
-  local name=$1
-  shift
-  if [ -e "$WORK/done/$name" ]; then
-    echo "== $name: done earlier"
-    return
-  fi
-  echo "== $name: $*"
-  local start=$SECONDS
-  "$@"
-  echo "$((SECONDS - start)) s" > "$WORK/done/$name"
-}
+source scripts/lib/stages.sh
 
 ARM7="$WORK/data/arm7_spatial.h5"
 ARM6="$WORK/data/arm6_goal.h5"
