@@ -187,7 +187,9 @@ int RunClient(const ClientOptions& o) {
     core::LogInfo("{}: {} episodes recorded", o.record, recorder->demos());
     recorder->Close();
   }
-  // The events are reliable: the monitors matched now get the last ones before this exits.
+  // The events are reliable and kept for late joiners: a monitor still matching gets 300 ms to
+  // do so, then every matched one has the last events acknowledged before this exits.
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   if (!runner.FlushEvents(std::chrono::seconds(3)))
     core::LogWarn("{}: a monitor did not acknowledge the last episode events within 3 s",
                   spec.name);
