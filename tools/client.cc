@@ -1,5 +1,6 @@
 // anyact client --embodiment E --suite S | --nav SPLIT: one robot, driven by the policy server.
 
+#include <algorithm>
 #include <atomic>
 #include <memory>
 #include <optional>
@@ -171,6 +172,7 @@ int RunClient(const ClientOptions& o) {
   rop.server_wait_ns = o.server_wait_s < 0 ? -1 : int64_t(o.server_wait_s * 1e9);
   rop.history_k = spec.FrameInterval(learning::policy::ReadManifest(o.models).history_window_s);
   sdk::Runner runner(participant.get(), spec, env.get(), decoder.get(), rop);
+  const auto writers_made = std::chrono::steady_clock::now();  // the episode-event writer's age
   core::LogInfo("{}: {} episodes of {} through the policy server ({} clock)", spec.name,
                 episodes.size(), rop.suite, o.clock);
   EpisodeVideos videos(o.video, spec.name + "_" + rop.suite, spec.control_rate_hz);
@@ -187,9 +189,12 @@ int RunClient(const ClientOptions& o) {
     core::LogInfo("{}: {} episodes recorded", o.record, recorder->demos());
     recorder->Close();
   }
-  // The events are reliable and kept for late joiners: a monitor still matching gets 300 ms to
-  // do so, then every matched one has the last events acknowledged before this exits.
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // The events are reliable and kept for late joiners. A monitor still matching gets time to do
+  // so: 300 ms, and the writer lives 3 s at least (cross-vendor discovery of a short run took
+  // over 1.4 s under load). Then every matched monitor has the last events acknowledged.
+  std::this_thread::sleep_until(
+      std::max(std::chrono::steady_clock::now() + std::chrono::milliseconds(300),
+               writers_made + std::chrono::seconds(3)));
   if (!runner.FlushEvents(std::chrono::seconds(3)))
     core::LogWarn("{}: a monitor did not acknowledge the last episode events within 3 s",
                   spec.name);
