@@ -389,8 +389,11 @@ Demo DatasetReader::Read(int index, const ReadParts& parts) const {
   const auto proprio =
       ReadArray(obs.get(), "proprio", 2, *steps, H5T_NATIVE_FLOAT, false, at, &d.proprio);
   if (!proprio.empty()) d.proprio_dim = static_cast<int>(proprio[1]);
-  for (const std::string& key :
-       parts.low_dim ? ListNames(obs.get(), at) : std::vector<std::string>{}) {
+  // obs/'s names, listed once for the state series and the other cameras' views.
+  const std::vector<std::string> names = parts.low_dim || (parts.views && parts.frames)
+                                             ? ListNames(obs.get(), at)
+                                             : std::vector<std::string>{};
+  for (const std::string& key : parts.low_dim ? names : std::vector<std::string>{}) {
     // A foreign file's other obs (object states, depth images) are not low-dimensional series.
     if (!IsLowDimKey(key) || DatasetRank(obs.get(), key, at) != 2) continue;
     LowDimSeries series;
@@ -416,7 +419,7 @@ Demo DatasetReader::Read(int index, const ReadParts& parts) const {
     Malformed("{}/{}: {} x {} x {}, the frames are {} x {} x 1", at, depth, depth_dims[1],
               depth_dims[2], depth_dims[3], d.height, d.width);
   const bool views = parts.views && d.height > 0;
-  for (const std::string& key : views ? ListNames(obs.get(), at) : std::vector<std::string>{}) {
+  for (const std::string& key : views ? names : std::vector<std::string>{}) {
     if (!key.ends_with("_rgb") || key == rgb || DatasetRank(obs.get(), key, at) != 4) continue;
     std::vector<uint8_t> view;
     const auto dims = ReadArray(obs.get(), key, 4, *steps, H5T_NATIVE_UINT8, true, at, &view);

@@ -33,7 +33,9 @@ std::string Lower(std::string_view text) {
 
 // Where the last whole-word occurrence of `phrase` ends in `text`, or 0 when there is none.
 size_t LastEnd(const std::string& text, const std::string& phrase) {
-  const auto word = [&](size_t i) { return i < text.size() && std::isalpha(text[i]); };
+  const auto word = [&](size_t i) {
+    return i < text.size() && std::isalpha(static_cast<unsigned char>(text[i]));
+  };
   for (size_t at = text.rfind(phrase); at != std::string::npos;
        at = at == 0 ? std::string::npos : text.rfind(phrase, at - 1)) {
     const size_t end = at + phrase.size();

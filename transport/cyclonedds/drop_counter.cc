@@ -37,9 +37,9 @@ void Print(std::string_view line) {
 
 void Sink(void*, const dds_log_data_t* d) {
   std::string_view line(d->message, d->size);
-  CountDropIn(line);  // every one is counted, printed or not
   const auto failure = ParseDeserializationFailure(line);
   if (!failure) return Print(line);
+  CountDrop(*failure);  // every one is counted, printed or not
   uint64_t held = 0;
   {
     Registry& r = TheRegistry();
@@ -76,14 +76,16 @@ std::optional<DeserializationFailure> ParseDeserializationFailure(std::string_vi
 }
 
 void CountDropIn(std::string_view line) {
-  const auto failure = ParseDeserializationFailure(line);
-  if (!failure) return;
+  if (const auto failure = ParseDeserializationFailure(line)) CountDrop(*failure);
+}
+
+void CountDrop(const DeserializationFailure& failure) {
   Registry& r = TheRegistry();
   std::lock_guard lock(r.mu);
   // A sample from the network is deserialized once, for all the readers of its topic.
   for (const Entry& e : r.readers) {
-    if (e.topic == failure->topic)
-      e.core->Reject("malformed CDR (dropped by Cyclone): " + failure->reason);
+    if (e.topic == failure.topic)
+      e.core->Reject("malformed CDR (dropped by Cyclone): " + failure.reason);
   }
 }
 

@@ -27,5 +27,7 @@ void CountDropsFor(const std::string& topic, detail::ReaderCoreBase* core);
 void StopCountingDropsFor(detail::ReaderCoreBase* core);
 // What the sink does with each log line.
 void CountDropIn(std::string_view line);
+// The same for a line already parsed.
+void CountDrop(const DeserializationFailure& failure);
 
 }  // namespace anyact::transport::cyclone
